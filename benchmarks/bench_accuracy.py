@@ -3,7 +3,8 @@
 The drive is :func:`vehiclemag.reference_drive.reference_drive` (steady 12 V loads; hatchback, dashboard,
 calibration loops then town, AK09916, seed 1, 240 s at 100 Hz), calibrated on the first
 30 % and scored on the rest (:func:`vehiclemag.evaluation.evaluate_log`), with tilt from
-the accelerometer and, for comparison, from the true attitude.
+the accelerometer-and-gyroscope filter (``imu``, the default), from the accelerometer
+alone (low-pass) and, for comparison, from the true attitude.
 
     PYTHONPATH=src python benchmarks/bench_accuracy.py [--log drive.parquet] [--out table.json]
 """
@@ -36,7 +37,7 @@ def main(argv=None) -> int:
     out = {"drive": "reference_drive (hatchback, dashboard, calibration_town, AK09916, steady 12 V loads, "
                     "seed 1, 240 s)",
            "simulate_s": round(t_sim, 2), "tilt": {}}
-    for tilt in ("accelerometer", "truth"):
+    for tilt in ("imu", "accelerometer", "truth"):
         t1 = time.perf_counter()
         ev = evaluate_log(log, methods=args.methods, train_fraction=0.3, tilt=tilt)
         d = ev.as_dict(details=True)

@@ -17,21 +17,28 @@ def evaluation(reference_drive_log):
     return evaluate_log(reference_drive_log, methods="all", train_fraction=0.3)
 
 
-# The gate of issue 5, unchanged. It still fails on the fixed drive (steady 12 V loads, see
-# vehiclemag.reference_drive); measured (README, "Calibration and evaluation"): best =
-# gnss_aligned (magnitude shape + GNSS-course rotation), 1.12° RMSE = 2.1× its 0.53° CRLB.
-# With the true attitude for tilt the same method scores 0.72° = 1.36× (inside the gate,
-# checked below): what remains is the accelerometer tilt in town driving (roll error
-# ~0.35° rms, tracking ~40 % of the true body roll: the lateral acceleration removed, v·ω,
-# differs from the simulated one by ~3 % and the 5 s low-pass smears the roll), which the
-# inclination (~66°) turns into ~0.8° of heading. Strict xfail: it turns into a failure
-# when the gate passes.
-@pytest.mark.xfail(strict=True, reason="best heading RMSE 1.12° (2.1× CRLB) on the fixed drive: "
-                   "accelerometer tilt errors in town driving; see README")
+# The gate of issue 5, unchanged. On the fixed drive its RMSE half passes and its ratio half
+# does not yet; measured (README, "Calibration and evaluation"): best = gnss_aligned (magnitude
+# shape + GNSS-course rotation) with the accelerometer-and-gyroscope tilt filter, 0.81° RMSE =
+# 1.53× its 0.53° CRLB (the accelerometer low-pass gave 1.12° = 2.1×). With the true attitude
+# the same method scores 0.72° = 1.36× (checked below). What remains is a ~0.1° difference of
+# the constant tilt error between the training part (a minute of loops at 1.8 m/s² lateral
+# acceleration, where the gyro's 1 % z-scale error and the GNSS-estimated yaw-rate bias bias
+# v·ω) and the test part; the inclination (~66°) turns it into ~0.4° of heading error at some
+# headings. Strict xfail: it turns into a failure when the gate passes.
+@pytest.mark.xfail(strict=True, reason="best heading RMSE 0.81° (gate 1.0°, met) but 1.53× CRLB (gate 1.5×) "
+                   "on the fixed drive: train/test difference of the constant tilt error; see README")
 def test_best_method_within_gate(evaluation):
     best = evaluation.methods[evaluation.best()]
     assert best.as_dict()["heading_rmse_deg"] <= 1.0
     assert best.crlb_ratio <= 1.5
+
+
+def test_best_method_rmse_within_gate(evaluation):
+    # the RMSE half of the gate, which passes (0.81° measured): it must not regress
+    best = evaluation.methods[evaluation.best()]
+    assert evaluation.best() == "gnss_aligned"
+    assert best.as_dict()["heading_rmse_deg"] <= 1.0
 
 
 def test_aligned_method_within_gate_with_true_tilt(reference_drive_log):

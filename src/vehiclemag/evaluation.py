@@ -22,12 +22,15 @@ Protocol
   -> ``atan2(b_left, b_forward) + declination``. The mount is the log's known one
   (``constants["R_body_from_phone"]``, a simulated log) or, on a real log, estimated
   on the training part with :func:`vehiclemag.io.orientation.estimate_mount_orientation`
-  (reported in :attr:`Evaluation.notes`). Tilt (``tilt="accelerometer"``, default):
-  gravity from the accelerometer's specific force with the vehicle's own
-  acceleration taken out — longitudinal ``dv/dt`` from the GNSS speed, lateral
-  ``v · ω_up`` from GNSS speed and the gyroscope's yaw rate, rotated into the phone
-  frame with the mount — and the rest suppressed by a zero-phase low-pass
-  (``tilt_tau_s``); the filter runs on each part separately (no leakage across the
+  (reported in :attr:`Evaluation.notes`). Tilt (``tilt="auto"``, default: ``"imu"``
+  when the log has a gyroscope): gravity from the accelerometer-and-gyroscope filter of
+  :mod:`vehiclemag.attitude_filter` — the gyroscope carries the body roll and pitch, the
+  accelerometer (with the vehicle's own acceleration taken out: longitudinal ``dv/dt``
+  from the GNSS speed, lateral ``v · ω_up``) the long-term level; the filter runs
+  forward through the whole log (causal: no test sample reaches a training estimate)
+  and is smoothed within each part. ``tilt="accelerometer"``: the same specific force
+  with the vehicle acceleration removed, and the rest suppressed by a zero-phase
+  low-pass (``tilt_tau_s``) on each part separately (no leakage across the
   cut). ``tilt="truth"`` uses the true attitude (simulated logs only); ``tilt="none"``
   assumes the vehicle level. A GNSS-aided result is already in the level vehicle
   frame; its gravity is rotated with the rotation part of its own map.
@@ -84,6 +87,7 @@ from vehiclemag.calibration.gnss_aided import gate_course
 from vehiclemag.crlb import crlb_heading
 from vehiclemag.errors import InputError
 from vehiclemag.frames import wrap_pi
+from vehiclemag.attitude_filter import gravity_from_imu, vehicle_acceleration
 from vehiclemag.heading import gravity_dir_from_specific_force, heading_from_field
 
 #: Method name -> (factory of the calibrator, CRLB parameter set, comparison kind).
@@ -107,6 +111,8 @@ _METHODS = {
 #: Every method name :func:`evaluate_log` knows.
 METHODS = tuple(_METHODS)
 #: What ``methods="all"`` runs (the ellipsoid model variants are available by name).
+TILT_MODES = ("auto", "imu", "accelerometer", "truth", "none")
+
 DEFAULT_METHODS = ("paper", "ellipse", "ellipse_algebraic", "ellipsoid", "magnitude", "gnss_aided", "gnss_aligned",
                    "online")
 #: Keys of one method in :meth:`Evaluation.as_dict` (the ``evaluate --json`` contract).
@@ -317,34 +323,16 @@ def earth_model_for(log) -> tuple[dict, str | None]:
 
 def _body_acceleration(data: CalibrationData, R_bp) -> np.ndarray | None:
     """Vehicle acceleration in the phone frame (N, 3) [m/s²] from GNSS speed and gyro yaw rate
-    (zero where there is no GNSS speed), or None without GNSS speed."""
-    if data.speed_mps is None:
-        return None
-    t = data.t_s
-    v = np.asarray(data.speed_mps, float)
-    ok = np.isfinite(v)
-    if ok.sum() < 3:
-        return None
-    # the speed is interpolated between fixes (SensorLog.to_calibration_data): a smooth dv/dt
-    # from a 1 s-spaced subsample of it, interpolated back
-    tf, vf = t[ok], v[ok]
-    step = max(1, int(round(1.0 / max(float(np.median(np.diff(tf))) if len(tf) > 1 else 1.0, 1e-6))))
-    tf, vf = tf[::step], vf[::step]
-    if len(tf) < 3:
-        return None
-    vi = np.interp(t, tf, vf)
-    dv = np.interp(t, tf, np.gradient(vf, tf))
-    a_body = np.zeros((len(t), 3))
-    a_body[:, 0] = dv
-    if data.gyro_radps is not None:
-        w_body = data.gyro_radps @ np.asarray(R_bp).T
-        a_body[:, 1] = vi * w_body[:, 2]
-    a_body[~ok] = 0.0
-    return a_body @ np.asarray(R_bp)  # body -> phone: R_bpᵀ a
+    (:func:`vehiclemag.attitude_filter.vehicle_acceleration`; zero where there is no GNSS
+    speed), or None without GNSS speed."""
+    a = vehicle_acceleration(data.t_s, data.speed_mps, data.gyro_radps, R_bp)
+    return None if a is None else np.nan_to_num(a, nan=0.0)
 
 
 def gravity_for(data: CalibrationData, R_bp, *, tilt: str, tau_s: float, truth_gravity=None):
-    """Gravity direction (N, 3, down) in the phone frame for one part of the log, or None."""
+    """Gravity direction (N, 3, down) in the phone frame for one part of the log, or None
+    (``tilt`` "accelerometer", "truth" or "none"; the IMU filter runs over both parts at
+    once, see :func:`gravity_parts`)."""
     if tilt == "none":
         return None
     if tilt == "truth":
@@ -353,6 +341,46 @@ def gravity_for(data: CalibrationData, R_bp, *, tilt: str, tau_s: float, truth_g
         return None
     a = _body_acceleration(data, R_bp) if R_bp is not None else None
     return gravity_dir_from_specific_force(data.t_s, data.f_mps2, tau_s=tau_s, a_sensor_mps2=a)
+
+
+def resolve_tilt(tilt: str, data: CalibrationData) -> str:
+    """``"auto"`` -> ``"imu"`` when the log has accelerometer and gyroscope, else ``"accelerometer"``."""
+    if tilt not in TILT_MODES:
+        raise InputError(f"evaluate: tilt {tilt!r} not in {', '.join(TILT_MODES)}")
+    if tilt == "auto":
+        return "imu" if data.f_mps2 is not None and data.gyro_radps is not None else "accelerometer"
+    if tilt == "imu" and (data.f_mps2 is None or data.gyro_radps is None):
+        raise InputError("evaluate: tilt='imu' needs accelerometer and gyroscope streams")
+    return tilt
+
+
+def gravity_parts(data: CalibrationData, train_mask, R_bp, *, tilt: str, tau_s: float, truth=None):
+    """Gravity (down, phone frame) on the training and the test part, and a description.
+
+    ``tilt="imu"``: :func:`vehiclemag.attitude_filter.gravity_from_imu` over the whole log,
+    causal across the cut and smoothed within each part (nothing from the test part
+    reaches a training estimate). Otherwise :func:`gravity_for` on each part separately.
+    ``truth``: the true gravity (train, test) for ``tilt="truth"``."""
+    train_mask = np.asarray(train_mask, bool)
+    if tilt == "imu":
+        n_train = int(train_mask.sum())
+        if not (train_mask[:n_train].all() and not train_mask[n_train:].any()):
+            raise InputError("evaluate: the training part must be the first samples of the log")
+        est = gravity_from_imu(data.t_s, data.f_mps2, data.gyro_radps, R_bp, speed_mps=data.speed_mps,
+                               course_rad=data.course_rad, parts=[n_train])
+        desc = est.description
+        if data.speed_mps is None:
+            desc += " (no GNSS speed: vehicle acceleration unknown, measurement noise inflated)"
+        return est.gravity_dir[:n_train], est.gravity_dir[n_train:], desc
+    train, test = data.slice(train_mask), data.slice(~train_mask)
+    tg_train, tg_test = truth if truth is not None else (None, None)
+    g_train = gravity_for(train, R_bp, tilt=tilt, tau_s=tau_s, truth_gravity=tg_train)
+    g_test = gravity_for(test, R_bp, tilt=tilt, tau_s=tau_s, truth_gravity=tg_test)
+    desc = {"accelerometer": f"accelerometer, GNSS/gyro vehicle acceleration removed, low-pass "
+                             f"tau {tau_s:g} s", "truth": "true attitude", "none": "level"}[tilt]
+    if tilt == "accelerometer" and data.speed_mps is None:
+        desc = f"accelerometer, low-pass tau {tau_s:g} s (no GNSS speed to remove accelerations)"
+    return g_train, g_test, desc
 
 
 def complete_vertical(result: CalibrationResult, train: CalibrationData, gravity_train) -> CalibrationResult:
@@ -471,7 +499,7 @@ def _online_states(cal: OnlineCalibrator, data: CalibrationData, radius_T):
 
 
 # ---------------------------------------------------------------------------- main
-def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str = "accelerometer",
+def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str = "auto",
                  tilt_tau_s: float = 5.0, mount=None, min_speed_mps: float = 5.0,
                  max_course_sigma_deg: float = 3.0, max_match_s: float = 0.05,
                  noise_sigma_T: float | None = None) -> Evaluation:
@@ -481,8 +509,9 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     methods : ``"all"`` (:data:`DEFAULT_METHODS`), a comma-separated string or a list of
         :data:`METHODS`.
     train_fraction : share of the log's duration used for calibration, in (0, 1).
-    tilt : ``"accelerometer"`` (default), ``"truth"`` (simulated logs) or ``"none"``.
-    tilt_tau_s : time constant of the gravity low-pass [s].
+    tilt : ``"auto"`` (default: ``"imu"`` with a gyroscope, else ``"accelerometer"``),
+        ``"imu"``, ``"accelerometer"``, ``"truth"`` (simulated logs) or ``"none"``.
+    tilt_tau_s : time constant of the gravity low-pass of ``tilt="accelerometer"`` [s].
     mount : ``R_body_from_phone`` (3, 3) to use; default the log's known mount or, on a
         real log, the estimate on the training part.
     min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs).
@@ -494,8 +523,8 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     names = resolve_methods(methods)
     if not 0.0 < float(train_fraction) < 1.0:
         raise InputError(f"evaluate: train_fraction {train_fraction!r} must be in (0, 1)")
-    if tilt not in ("accelerometer", "truth", "none"):
-        raise InputError(f"evaluate: tilt {tilt!r} not in accelerometer, truth, none")
+    if tilt not in TILT_MODES:
+        raise InputError(f"evaluate: tilt {tilt!r} not in {', '.join(TILT_MODES)}")
     has_truth = log.truth is not None and "heading_rad" in log.truth
     if tilt == "truth" and not has_truth:
         raise InputError("evaluate: tilt='truth' needs a simulated log (truth stream)")
@@ -550,17 +579,11 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
                          "the identity is used: magnetometer-only headings carry the unknown mount yaw")
 
     # ---- gravity per part
-    tg_train = tg_test = None
-    if tilt == "truth":
-        tg_train, tg_test = train.gravity_dir, test.gravity_dir
-    g_train = gravity_for(train, R_bp, tilt=tilt, tau_s=tilt_tau_s, truth_gravity=tg_train)
-    g_test = gravity_for(test, R_bp, tilt=tilt, tau_s=tilt_tau_s, truth_gravity=tg_test)
-    if tilt == "accelerometer" and g_test is None:
+    tilt = resolve_tilt(tilt, data)
+    truth_g = (train.gravity_dir, test.gravity_dir) if tilt == "truth" else None
+    g_train, g_test, tilt_desc = gravity_parts(data, train_mask, R_bp, tilt=tilt, tau_s=tilt_tau_s, truth=truth_g)
+    if tilt in ("accelerometer", "imu") and g_test is None:
         notes.append("no accelerometer: headings assume a level vehicle")
-    tilt_desc = {"accelerometer": f"accelerometer, GNSS/gyro vehicle acceleration removed, low-pass "
-                                  f"tau {tilt_tau_s:g} s", "truth": "true attitude", "none": "level"}[tilt]
-    if tilt == "accelerometer" and (data.speed_mps is None):
-        tilt_desc = f"accelerometer, low-pass tau {tilt_tau_s:g} s (no GNSS speed to remove accelerations)"
     # the fits get the same gravity (the accelerometer's, vehicle acceleration removed, unless the
     # true attitude is used); tilt="none" only makes the headings assume a level vehicle
     g_fit = g_train if g_train is not None else gravity_for(train, R_bp, tilt="accelerometer", tau_s=tilt_tau_s)

@@ -1,7 +1,7 @@
 """The one place the batch runner meets the evaluation: a log in, ``{method: {metric: value}}`` out.
 
 It calls :func:`vehiclemag.evaluation.evaluate_log` (time split at ``train_fraction``,
-truth reference, tilt from the accelerometer, the mount known) and keeps its
+truth reference, tilt from the accelerometer and gyroscope, the mount known) and keeps its
 ``as_dict()`` contract per method: numbers (None -> NaN, so every result column is a
 float), the text ``status`` (ok / flagged / refused) and, if asked for, ``reason``.
 """

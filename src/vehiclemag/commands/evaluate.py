@@ -14,8 +14,10 @@ def register(sub) -> None:
     p.add_argument("--methods", metavar="all|a,b", default="all", help="methods to run (default all)")
     p.add_argument("--train-fraction", metavar="F", type=float, default=0.3,
                    help="share of the log (by time) to calibrate on; scored on the rest (default 0.3)")
-    p.add_argument("--tilt", choices=("accelerometer", "truth", "none"), default="accelerometer",
-                   help="tilt compensation (default accelerometer; truth: simulated logs only)")
+    p.add_argument("--tilt", choices=("auto", "imu", "accelerometer", "truth", "none"), default="auto",
+                   help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
+                        "low-pass of the specific force; auto (default) = imu when the log has a "
+                        "gyroscope, else accelerometer; truth: simulated logs only")
     p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
     add_json_flag(p)
     p.set_defaults(func=run)
