@@ -19,8 +19,21 @@ from _synthetic import make_drive, symmetric_soft_iron  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
 from vehiclemag.calibration import (EllipseCalibrator, EllipsoidCalibrator,  # noqa: E402
-                                    GnssAidedCalibrator, MagnitudeCalibrator, OnlineCalibrator,
-                                    PaperCalibrator)
+                                    GnssAidedCalibrator, GyroAidedCalibrator, MagnitudeCalibrator,
+                                    OnlineCalibrator, PaperCalibrator)
+
+
+def _gyro_drive(rng, n, W, c, dt_s=0.1):
+    """A smooth drive (turns of 0.2 rad/s and S-bends) with a gyroscope: bias 0.02 rad/s, +1 % scale."""
+    from dataclasses import replace
+
+    t = np.arange(n) * dt_s
+    heading = 0.2 * t * (np.sin(2 * np.pi * t / 600.0) > 0) + 0.6 * np.sin(0.1 * t)
+    heading = np.cumsum(np.gradient(heading, dt_s)) * dt_s
+    data, _ = make_drive(rng, heading_rad=heading, W=W, hard_iron_T=c, sigma_T=0.4e-6, dt_s=dt_s)
+    w = np.zeros((n, 3))
+    w[:, 2] = -1.01 * np.gradient(heading, dt_s) + 0.02 + rng.normal(0.0, 2e-3, n)
+    return replace(data, gyro_radps=w)
 
 
 def _best(fn, repeats):
@@ -51,6 +64,7 @@ def main():
             ("magnitude-3d", MagnitudeCalibrator(form="3d"), tumble),
             ("magnitude-planar", MagnitudeCalibrator(form="planar"), planar),
             ("gnss-aided", GnssAidedCalibrator(), planar),
+            ("gyro-aided", GyroAidedCalibrator(), _gyro_drive(rng, n, W, c)),
         ]
         repeats = 5 if n <= 10_000 else 1
         res = {}

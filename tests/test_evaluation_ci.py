@@ -17,28 +17,16 @@ def evaluation(reference_drive_log):
     return evaluate_log(reference_drive_log, methods="all", train_fraction=0.3)
 
 
-# The gate of issue 5, unchanged. On the fixed drive its RMSE half passes and its ratio half
-# does not yet; measured (README, "Calibration and evaluation"): best = gnss_aligned (magnitude
-# shape + GNSS-course rotation) with the accelerometer-and-gyroscope tilt filter, 0.81° RMSE =
-# 1.53× its 0.53° CRLB (the accelerometer low-pass gave 1.12° = 2.1×). With the true attitude
-# the same method scores 0.72° = 1.36× (checked below). What remains is a ~0.1° difference of
-# the constant tilt error between the training part (a minute of loops at 1.8 m/s² lateral
-# acceleration, where the gyro's 1 % z-scale error and the GNSS-estimated yaw-rate bias bias
-# v·ω) and the test part; the inclination (~66°) turns it into ~0.4° of heading error at some
-# headings. Strict xfail: it turns into a failure when the gate passes.
-@pytest.mark.xfail(strict=True, reason="best heading RMSE 0.81° (gate 1.0°, met) but 1.53× CRLB (gate 1.5×) "
-                   "on the fixed drive: train/test difference of the constant tilt error; see README")
+# The gate of issue 5, unchanged: best heading RMSE <= 1.0° and <= 1.5x its CRLB. Measured
+# (README, "Calibration and evaluation"): best = gyro_aligned (the gyroscope links the sample
+# headings, the GNSS course fixes their offset) with the accelerometer-and-gyroscope tilt filter,
+# 0.61° = 1.15x its 0.53° CRLB; gnss_aligned (magnetometer-only shape) 0.81° = 1.53x. Before the
+# tilt filter and the gyro-aided fit the best was 1.12° = 2.1x (the accelerometer low-pass).
 def test_best_method_within_gate(evaluation):
     best = evaluation.methods[evaluation.best()]
+    assert evaluation.best() == "gyro_aligned"
     assert best.as_dict()["heading_rmse_deg"] <= 1.0
     assert best.crlb_ratio <= 1.5
-
-
-def test_best_method_rmse_within_gate(evaluation):
-    # the RMSE half of the gate, which passes (0.81° measured): it must not regress
-    best = evaluation.methods[evaluation.best()]
-    assert evaluation.best() == "gnss_aligned"
-    assert best.as_dict()["heading_rmse_deg"] <= 1.0
 
 
 def test_aligned_method_within_gate_with_true_tilt(reference_drive_log):

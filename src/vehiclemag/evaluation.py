@@ -104,6 +104,9 @@ _METHODS = {
     # two-stage: magnitude shape, then the constant rotation from the GNSS course (issue 5, item 7)
     "gnss_aligned": (lambda: GnssAlignedCalibrator(shape="magnitude"), "ellipse+rotation", "body_level"),
     "gnss_aligned_ellipse": (lambda: GnssAlignedCalibrator(shape="ellipse"), "ellipse+rotation", "body_level"),
+    # the gyroscope links the sample headings (the shape is a linear fit with known angles:
+    # the "affine" bound on the training samples), the GNSS course fixes their offset
+    "gyro_aligned": (lambda: GnssAlignedCalibrator(shape="gyro"), "affine+rotation", "body_level"),
     # λ = 0.9999: a memory of 10,000 samples (100 s at 100 Hz). The calibrator's default 0.998
     # (5 s) forgets the calibration loop on the first straight and scores 19° on the fixed drive.
     "online": (lambda: OnlineCalibrator(forgetting=0.9999), "ellipse", "planar"),
@@ -114,7 +117,7 @@ METHODS = tuple(_METHODS)
 TILT_MODES = ("auto", "imu", "accelerometer", "truth", "none")
 
 DEFAULT_METHODS = ("paper", "ellipse", "ellipse_algebraic", "ellipsoid", "magnitude", "gnss_aided", "gnss_aligned",
-                   "online")
+                   "gyro_aligned", "online")
 #: Keys of one method in :meth:`Evaluation.as_dict` (the ``evaluate --json`` contract).
 METRIC_KEYS = ("status", "reason", "heading_rmse_deg", "heading_p95_deg", "heading_max_deg",
                "hard_iron_error_uT", "soft_iron_error_uT", "crlb_heading_rmse_deg", "crlb_ratio")
@@ -749,11 +752,14 @@ def _crlb(name, kind, res, axes, truth, train, test, score_rows, sigma, R_bp, g_
     """CRLB on the heading RMSE at the scored test samples [rad], or None.
 
     Parameter set ``"ellipse+rotation"`` (the GNSS-aligned methods): the ``ellipse`` bound of
-    the shape fit plus the bound of the rotation from the GNSS course
+    the shape fit plus the bound of the rotation from the GNSS course; ``"affine+rotation"``
+    (gyro_aligned: the angles known from the gyroscope at every training sample): the
+    ``affine`` bound on all training samples plus the same rotation bound
     (:func:`_rotation_crlb_var`), independent information, so the variances add."""
-    if _METHODS[name][1] == "ellipse+rotation":
+    if _METHODS[name][1] in ("ellipse+rotation", "affine+rotation"):
+        shape_set = _METHODS[name][1].split("+")[0]
         base = _crlb_base(name, "planar", res, axes, truth, train, test, score_rows, sigma, R_bp, g_train, g_test,
-                          decl, psi_ref, param_set="ellipse")
+                          decl, psi_ref, param_set=shape_set, all_train=shape_set == "affine")
         var_rot = _rotation_crlb_var(train)
         if base is None or var_rot is None:
             return None
@@ -763,7 +769,7 @@ def _crlb(name, kind, res, axes, truth, train, test, score_rows, sigma, R_bp, g_
 
 
 def _crlb_base(name, kind, res, axes, truth, train, test, score_rows, sigma, R_bp, g_train, g_test, decl, psi_ref,
-               *, param_set):
+               *, param_set, all_train=False):
     if not np.isfinite(sigma) or sigma <= 0:
         return None
     if kind == "3d":
@@ -775,9 +781,11 @@ def _crlb_base(name, kind, res, axes, truth, train, test, score_rows, sigma, R_b
     p = list(axes)
     if truth is not None:
         if param_set == "affine":
+            # the headings are known at the gated GNSS fixes (gnss_aided) or, from the gyroscope,
+            # at every training sample (all_train: gyro_aligned)
             use = gate_course(train.course_rad, train.course_sigma_rad, train.speed_mps,
                               min_speed_mps=5.0, max_course_sigma_rad=np.radians(3.0)) \
-                if train.course_rad is not None else np.ones(train.n, bool)
+                if train.course_rad is not None and not all_train else np.ones(train.n, bool)
             if use.sum() < 10:
                 return None
             A = truth["W_eff"] @ truth["R_bp"].T

@@ -12,6 +12,7 @@ ellipse2d                 EllipseCalibrator           fit_ellipse_2d
 ellipsoid3d               EllipsoidCalibrator         fit_ellipsoid_3d
 magnitude                 MagnitudeCalibrator         fit_magnitude_3d / _planar
 gnss_aided                GnssAidedCalibrator         fit_gnss_affine
+gyro_aided                GyroAidedCalibrator         fit_planar_known_angles
 aligned                   GnssAlignedCalibrator       align_heading_gnss (stage 2)
 online                    OnlineCalibrator            (``update`` per sample)
 ========================  ==========================  =============================
@@ -27,13 +28,14 @@ from .ellipsoid3d import EllipsoidCalibrator, fit_ellipsoid_3d
 from .magnitude import MagnitudeCalibrator, fit_magnitude_3d, fit_magnitude_planar
 from .gnss_aided import GnssAidedCalibrator, earth_field_level_T, fit_gnss_affine, gate_course
 from .online import OnlineCalibrator
+from .gyro_aided import GyroAidedCalibrator, fit_planar_known_angles, relative_heading
 from .aligned import GnssAlignedCalibrator, align_heading_gnss, level_azimuth
 
 __all__ = [
     "AcceptanceRules", "CalibrationData", "CalibrationRefusedError", "CalibrationResult",
     "Calibrator", "DEFAULT_RULES", "Diagnostics", "EllipseCalibrator", "EllipsoidCalibrator",
-    "GnssAidedCalibrator", "GnssAlignedCalibrator", "MagnitudeCalibrator", "OnlineCalibrator", "PaperCalibrator",
+    "GnssAidedCalibrator", "GnssAlignedCalibrator", "GyroAidedCalibrator", "MagnitudeCalibrator", "OnlineCalibrator", "PaperCalibrator",
     "earth_field_level_T", "fit_ellipse_2d", "fit_ellipsoid_3d", "fit_gnss_affine",
     "align_heading_gnss", "fit_magnitude_3d", "fit_magnitude_planar", "gate_course", "heading_coverage",
-    "level_azimuth", "paper_fit",
+    "fit_planar_known_angles", "level_azimuth", "paper_fit", "relative_heading",
 ]

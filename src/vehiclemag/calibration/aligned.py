@@ -53,7 +53,7 @@ from .gnss_aided import gate_course
 from .magnitude import MagnitudeCalibrator, level_basis
 from .result import CalibrationResult
 
-SHAPES = ("magnitude", "ellipse")
+SHAPES = ("magnitude", "ellipse", "gyro")
 
 
 def _rz(a: float) -> np.ndarray:
@@ -108,7 +108,8 @@ class GnssAlignedCalibrator(Calibrator):
 
     Parameters
     ----------
-    shape : "magnitude" (planar field-strength/inclination fit, default) or "ellipse" (ML).
+    shape : "magnitude" (planar field-strength/inclination fit, default), "ellipse" (ML) or
+        "gyro" (:class:`.gyro_aided.GyroAidedCalibrator`: angles from the gyroscope).
     min_speed_mps, max_course_sigma_rad : gates of the course as a heading reference.
     max_yaw_rate_radps : also require |gyro yaw rate| at most this [rad/s] (None: no gate;
         side slip, course - heading, grows with the yaw rate in turns).
@@ -147,6 +148,10 @@ class GnssAlignedCalibrator(Calibrator):
                                              "tilt-compensated azimuth", **kw)
         if self.shape == "magnitude":
             stage = MagnitudeCalibrator(form="planar", rules=self.rules).fit(data).result_
+        elif self.shape == "gyro":
+            from .gyro_aided import GyroAidedCalibrator
+
+            stage = GyroAidedCalibrator(rules=self.rules).fit(data).result_
         else:
             stage = _ellipse_stage(data, g, self.rules)
         params = {"shape_method": stage.method, "shape_status": stage.status}

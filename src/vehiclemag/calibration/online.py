@@ -39,8 +39,10 @@ _TWO_PI = 2.0 * math.pi
 _atan2 = math.atan2
 _BIN_SCALE = N_HEADING_BINS / _TWO_PI
 _ROWS = (0, 5, 10, 15, 20)
-_RI = [r for r in range(5) for c in range(5)]
-_CI = [c for r in range(5) for c in range(5)]
+#: P is symmetric: the update computes its upper triangle (15 entries) and mirrors it
+_UPPER = [(5 * r + c, r, c) for r in range(5) for c in range(r, 5)]
+_FROM_UPPER = [[k for k, (_, rr, cc) in enumerate(_UPPER) if (rr, cc) == (min(r, c), max(r, c))][0]
+               for r in range(5) for c in range(5)]
 
 _THETA0 = np.array([0.0, 1.0, 0.0, 0.0, -1.0])  # unit circle at the origin
 
@@ -153,7 +155,8 @@ class OnlineCalibrator(Calibrator):
         self._th = [t + p * ke for t, p in zip(th, ph)]
         # anti-windup: no forgetting once P is back at its initial size (unexcited directions)
         il = 1.0 / lam if P[0] + P[6] + P[12] + P[18] + P[24] < self._trace_max else 1.0
-        P = [(p - ph[r] * ph[c] * inv) * il for p, r, c in zip(P, _RI, _CI)]
+        up = [(P[k] - ph[r] * ph[c] * inv) * il for k, r, c in _UPPER]
+        P = [up[k] for k in _FROM_UPPER]
         if self.process_noise:
             q = self.process_noise
             for d in (0, 6, 12, 18, 24):
