@@ -74,3 +74,20 @@ def test_dates_outside_igrf14_rejected():
         igrf(10.0, 50.0, 0.0, 2031.0)
     with pytest.raises(InputError, match="latitude"):
         igrf(10.0, 95.0, 0.0, 2025.0)
+
+
+@pytest.mark.parametrize("when", [dt.datetime(2026, 6, 1), dt.datetime(1903, 2, 3, 4), dt.datetime(2025, 1, 1),
+                                  dt.datetime(2029, 12, 28, 8, 24)])
+def test_igrf_with_coefficients_read_once_equals_ppigrf(when):
+    # igrf() evaluates ppigrf's model with its coefficient file parsed once; it must give
+    # ppigrf.igrf's numbers (between epochs, on an epoch, near the end of validity)
+    import ppigrf
+
+    from vehiclemag.earth_field import _igrf_enu_nT
+
+    rng = np.random.default_rng(0)
+    lon, lat, h_km = rng.uniform(-180, 180, 300), rng.uniform(-89.9, 89.9, 300), rng.uniform(0, 10, 300)
+    ref = ppigrf.igrf(lon, lat, h_km, when)
+    got = _igrf_enu_nT(lon, lat, h_km, when)
+    for r, g in zip(ref, got):
+        assert np.allclose(np.ravel(g), np.ravel(r), rtol=0, atol=1e-9)  # nT; measured ~1e-11

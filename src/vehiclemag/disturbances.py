@@ -65,6 +65,7 @@ import numpy as np
 from vehiclemag.frames import MU0
 from vehiclemag.sensors.gnss import _on_off
 from vehiclemag.sensors.inertial import G0
+from vehiclemag.sensors._triad import cos_sin
 
 MIN_DISTANCE_M = 2.0
 #: Moment scale of non-car neighbour classes relative to the traffic vehicle model (est.).
@@ -271,6 +272,9 @@ def traffic_field_world(model: TrafficModel, traj, b_earth_world_T, mount_world_
 
     b_earth_world_T : (N, 3) or (3,) Earth field near the ego (taken for the neighbours too).
     mount_world_offset_m : (N, 3) the mount's position relative to the ego body origin, ENU [m].
+
+    Computed on 1-D component arrays of the neighbour rows (M of them), in blocks of
+    :data:`NEIGHBOUR_BLOCK` rows that stay in cache, and summed per sample.
     """
     n = len(traj)
     out = np.zeros((n, 3))
@@ -278,27 +282,74 @@ def traffic_field_world(model: TrafficModel, traj, b_earth_world_T, mount_world_
     if counts.sum() == 0:
         return out
     row = np.repeat(np.arange(n), counts)
-    gam = np.asarray(traj.convergence_rad, float)[row]
-    dxg = np.asarray(traj.neighbour_x_m, float) - np.asarray(traj.x_m, float)[row]
-    dyg = np.asarray(traj.neighbour_y_m, float) - np.asarray(traj.y_m, float)[row]
-    # grid -> ENU: a grid azimuth a is a true azimuth a + gamma (clockwise): rotate by -gamma about up
-    c, s = np.cos(gam), np.sin(gam)
-    r = np.stack([c * dxg + s * dyg, -s * dxg + c * dyg, np.full(len(row), model.height_m)], axis=1)
-    r -= np.asarray(mount_world_offset_m, float)[row]
-    # neighbour body -> world for a level vehicle: attitude(psi) = Rz(pi/2 - psi)
+    per_sample = [np.asarray(traj.convergence_rad, float), np.asarray(traj.x_m, float),
+                  np.asarray(traj.y_m, float)]
+    for a in (mount_world_offset_m, b_earth_world_T):
+        a = np.broadcast_to(np.asarray(a, float), (n, 3))
+        per_sample += [a[:, 0], a[:, 1], a[:, 2]]
+    nx, ny = np.asarray(traj.neighbour_x_m, float), np.asarray(traj.neighbour_y_m, float)
     psi = np.asarray(traj.neighbour_heading_rad, float)
-    cz, sz = np.sin(psi), np.cos(psi)  # cos(pi/2 - psi), sin(pi/2 - psi)
-    B = np.broadcast_to(np.asarray(b_earth_world_T, float), (n, 3))[row]
-    # B in the neighbour's body frame: Rz(-(pi/2 - psi))
-    Bb = np.stack([cz * B[:, 0] + sz * B[:, 1], -sz * B[:, 0] + cz * B[:, 1], B[:, 2]], axis=1)
-    mb = model.remanent_Am2 + Bb @ model.induced_Am2_per_T.T
-    scale = np.array([model.class_scale.get(str(k), 1.0) for k in traj.neighbour_class]) \
-        if len(traj.neighbour_class) else np.ones(0)
-    mb *= scale[:, None]
-    m = np.stack([cz * mb[:, 0] - sz * mb[:, 1], sz * mb[:, 0] + cz * mb[:, 1], mb[:, 2]], axis=1)
-    dist = np.maximum(np.linalg.norm(r, axis=1), MIN_DISTANCE_M)
-    rhat = r / np.linalg.norm(r, axis=1, keepdims=True).clip(1e-12)
-    b = MU0 / (4 * np.pi) * (3 * rhat * np.sum(rhat * m, axis=1, keepdims=True) - m) / dist[:, None] ** 3
-    for j in range(3):
-        out[:, j] = np.bincount(row, weights=b[:, j], minlength=n)
+    scale = np.broadcast_to(neighbour_scale(model, traj.neighbour_class), row.shape)
+    for a in range(0, len(row), NEIGHBOUR_BLOCK):
+        blk = slice(a, a + NEIGHBOUR_BLOCK)
+        rows = row[blk]
+        gam, x, y, ox, oy, oz, bx, by, bz = (v[rows] for v in per_sample)
+        # neighbour centre relative to the mount, ENU. Grid -> ENU: a grid azimuth a is a true
+        # azimuth a + gamma (clockwise): rotate by -gamma about up
+        c, s = cos_sin(gam)
+        dxg, dyg = nx[blk] - x, ny[blk] - y
+        rx = c * dxg; rx += s * dyg; rx -= ox
+        ry = c * dyg; ry -= s * dxg; ry -= oy
+        rz = model.height_m - oz
+        b = _dipoles(model, (rx, ry, rz), psi[blk], (bx, by, bz), scale[blk])
+        first = rows[0]
+        for j in range(3):
+            out[first:rows[-1] + 1, j] += np.bincount(rows - first, weights=b[j])
     return out
+
+
+#: Neighbour rows per block in :func:`traffic_field_world`.
+NEIGHBOUR_BLOCK = 8192
+
+
+def _dipoles(model: TrafficModel, r, psi, b_earth, scale) -> tuple:
+    """Field (3 arrays (M,)) [T] of neighbours at ``r`` (3 arrays, ENU, from the mount) [m],
+    heading ``psi`` (M,) [rad], in the Earth field ``b_earth`` (3 arrays, ENU) [T], with their
+    class ``scale`` (M,)."""
+    rx, ry, rz = r
+    bx, by, bz = b_earth
+    # the Earth field in the neighbour's body frame (level): Rz(-(pi/2 - psi)) B
+    sz, cz = cos_sin(psi)  # cz, sz = cos(pi/2 - psi), sin(pi/2 - psi)
+    bbx = cz * bx; bbx += sz * by
+    bby = cz * by; bby -= sz * bx
+    # its moment, body frame, m = m_remanent + K B_body, then back to the world: Rz(pi/2 - psi)
+    K, m0 = np.asarray(model.induced_Am2_per_T, float), np.asarray(model.remanent_Am2, float)
+    mb = [m0[i] + K[i, 0] * bbx + K[i, 1] * bby + K[i, 2] * bz for i in range(3)]
+    mx = cz * mb[0]; mx -= sz * mb[1]
+    my = sz * mb[0]; my += cz * mb[1]
+    mz = mb[2]
+    # dipole: mu0 / (4 pi) * scale / d^3 * (3 r (r . m) / |r|^2 - m), d = max(|r|, MIN_DISTANCE_M)
+    r2 = rx * rx; r2 += ry * ry; r2 += rz * rz
+    w = np.maximum(np.sqrt(r2), MIN_DISTANCE_M)
+    w = 1.0 / (w * w * w)
+    w *= MU0 / (4 * np.pi) * scale
+    f = rx * mx; f += ry * my; f += rz * mz
+    f *= 3.0
+    f /= np.maximum(r2, 1e-24)
+    out = []
+    for r_j, m_j in ((rx, mx), (ry, my), (rz, mz)):
+        b_j = f * r_j
+        b_j -= m_j
+        b_j *= w
+        out.append(b_j)
+    return out
+
+
+def neighbour_scale(model: TrafficModel, classes) -> np.ndarray | float:
+    """Moment scale per neighbour row (M,) from its SUMO class (:data:`CLASS_SCALE`, 1 if not
+    listed); one float when every row has the same class."""
+    names = np.asarray(classes, dtype=object).tolist()
+    table = {k: float(model.class_scale.get(str(k), 1.0)) for k in set(names)}
+    if len(table) <= 1:
+        return next(iter(table.values()), 1.0)
+    return np.fromiter(map(table.__getitem__, names), float, len(names))

@@ -20,6 +20,7 @@ only.
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -108,8 +109,6 @@ def igrf(lon_deg, lat_deg, alt_m, date) -> EarthField:
     arrays of N give N); ``date`` is a ``datetime.date``/``datetime`` or a
     decimal year within 1900-2030.
     """
-    import ppigrf
-
     year = decimal_year(date)
     lo, hi = IGRF14_VALID_YEARS
     if not lo <= year <= hi:
@@ -120,14 +119,51 @@ def igrf(lon_deg, lat_deg, alt_m, date) -> EarthField:
     if np.any(~np.isfinite(lon)):
         raise InputError(f"longitude {lon_deg!r}: expected finite degrees")
     # ppigrf takes a datetime; hand it the exact decimal year as one.
-    when = _year_to_datetime(year)
-    be, bn, bu = ppigrf.igrf(lon.ravel(), lat.ravel(), alt.ravel() / 1000.0, when)
+    be, bn, bu = _igrf_enu_nT(lon.ravel(), lat.ravel(), alt.ravel() / 1000.0, _year_to_datetime(year))
     b = np.stack([np.ravel(be), np.ravel(bn), np.ravel(bu)], axis=-1) * _NT
     if lon.ndim == 0:
         b = b[0]
     else:
         b = b.reshape(lon.shape + (3,))
     return EarthField.from_enu(b, "IGRF-14")
+
+
+@functools.cache
+def _igrf_tables() -> tuple:
+    """ppigrf's IGRF-14 coefficient file, parsed once per process (``ppigrf.igrf`` re-reads and
+    re-interpolates it with pandas on every call, ~35 ms): (epochs [s since the first],
+    (n, m) keys, g and h (epochs, keys), first epoch)."""
+    from ppigrf import ppigrf as pp
+
+    g, h = pp.read_shc(pp.shc_fn)
+    t0 = g.index[0].to_pydatetime()
+    epochs = np.array([(d.to_pydatetime() - t0).total_seconds() for d in g.index])
+    return epochs, list(g.columns), g.to_numpy(float), h[g.columns].to_numpy(float), t0
+
+
+def _igrf_enu_nT(lon_deg, lat_deg, h_km, when: _dt.datetime) -> tuple:
+    """IGRF-14 east, north, up [nT] at geodetic places (N,) on one date: ``ppigrf.igrf``'s
+    computation (its geodetic conversions and Legendre functions, the coefficients linear in
+    time between the model epochs like its pandas 'time' interpolation), with the
+    coefficient file read once. Equal to ``ppigrf.igrf`` to ~1e-12 (tested)."""
+    from ppigrf import ppigrf as pp
+
+    epochs, keys, g_tab, h_tab, t0 = _igrf_tables()
+    at = (when - t0).total_seconds()
+    gh = np.array([np.interp(at, epochs, col) for col in np.hstack([g_tab, h_tab]).T])
+    theta, r, _, _ = pp.geod2geoc(lat_deg, h_km, h_km, h_km)
+    theta, r, phi = (np.asarray(x, float).reshape(-1, 1) for x in (theta, r, lon_deg))
+    n, m = np.array(keys).T.reshape(2, 1, -1)
+    P, dP = pp.get_legendre(theta, keys)
+    cos_m, sin_m = np.cos(np.radians(phi) * m), np.sin(np.radians(phi) * m)
+    nn, mm = np.tile(n, 2), np.tile(m, 2)
+    ratio = pp.RE / r
+    b_r = ((ratio ** (nn + 2) * (nn + 1)) * np.hstack((P * cos_m, P * sin_m))) @ gh
+    b_theta = -(ratio ** (nn + 1) * np.hstack((dP * cos_m, dP * sin_m)) * ratio) @ gh
+    b_phi = -(ratio ** (nn + 1) * mm * np.hstack((-P * sin_m, P * cos_m)) * ratio
+              / np.sin(np.radians(theta))) @ gh
+    _, _, b_n, b_u = pp.geoc2geod(theta.ravel(), r.ravel(), b_theta, b_r)
+    return b_phi, b_n, b_u
 
 
 def _year_to_datetime(year: float) -> _dt.datetime:

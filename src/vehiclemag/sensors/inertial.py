@@ -94,16 +94,20 @@ class InertialSensor:
         return {"part": self.spec.name, "misalignment_rad": self.misalignment_rad.tolist(),
                 "scale": self.scale.tolist(), "bias": self.bias.tolist(), "gain": self.gain.tolist()}
 
-    def measure(self, x, t_s, rng: np.random.Generator, rate_hz: float):
+    def measure(self, x, t_s, rng: np.random.Generator, rate_hz: float, sensor_from_input=None):
         """Readings of the true input ``x`` (N, 3) [unit] sampled at ``t_s``.
 
+        sensor_from_input : (3, 3) rotation taking ``x`` into the sensor frame, when ``x`` is
+            given in another frame (default: ``x`` is in the sensor frame); it is folded into
+            the gain, so the input is multiplied by one matrix.
         Returns (readings (N, 3), saturated (N,), bias drift (N, 3) or None)."""
         if rate_hz > self.spec.max_rate_hz * (1 + 1e-9):
             raise InputError(f"{self.spec.kind} {self.spec.name}: rate {rate_hz:g} Hz exceeds its maximum "
                              f"{self.spec.max_rate_hz:g} Hz")
         t = np.asarray(t_s, float)
         drift = random_walk(rng, t, self.spec.bias_random_walk)
-        clean = apply(self.gain, np.asarray(x, float))
+        gain = self.gain if sensor_from_input is None else self.gain @ np.asarray(sensor_from_input, float)
+        clean = apply(gain, x)
         clean += self.bias
         if drift is not None:
             clean += drift
@@ -114,16 +118,18 @@ class InertialSensor:
 
 
 def _segment_gradient(values, t_s, segment) -> np.ndarray:
-    """d values / dt within each continuous segment (one-sided at segment ends)."""
+    """d values / dt within each continuous segment (one-sided at segment ends), along the last
+    axis of ``values`` (N,) or (k, N): several series share one call (and its spacing terms)."""
     v = np.asarray(values, float)
     out = np.zeros_like(v)
     seg = np.asarray(segment)
-    if len(v) < 2:
+    n = v.shape[-1]
+    if n < 2:
         return out
     cuts = np.flatnonzero(np.diff(seg) != 0) + 1
-    for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [len(v)]])):
+    for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [n]])):
         if b - a >= 2:
-            out[a:b] = np.gradient(v[a:b], t_s[a:b])
+            out[..., a:b] = np.gradient(v[..., a:b], t_s[a:b], axis=-1)
     return out
 
 
@@ -131,20 +137,32 @@ def specific_force_body(traj, R_world_from_body=None) -> np.ndarray:
     """Specific force (N, 3) in the body frame [m/s^2] (module docstring).
 
     ``R_world_from_body``: a :class:`vehiclemag.sensors._triad.Attitude` (default: the trajectory's)."""
-    R = Attitude(traj.heading_rad, traj.pitch_rad, traj.roll_rad) if R_world_from_body is None \
-        else R_world_from_body
-    f = R.to_body(np.array([0.0, 0.0, G0]))
+    R = _attitude(traj, R_world_from_body)
+    f = R.up_in_body(G0)
     f[:, 0] += traj.accel_long_mps2
     f[:, 1] += traj.accel_lat_mps2
     return f
 
 
-def angular_rate_body(traj) -> np.ndarray:
-    """Angular rate (N, 3) in the body frame [rad/s] from heading/pitch/roll and their rates."""
-    beta = -np.asarray(traj.pitch_rad, float)
-    gamma = np.asarray(traj.roll_rad, float)
+def angular_rate_body(traj, R_world_from_body=None) -> np.ndarray:
+    """Angular rate (N, 3) in the body frame [rad/s] from heading/pitch/roll and their rates.
+
+    ``R_world_from_body``: the trajectory's :class:`vehiclemag.sensors._triad.Attitude`, whose
+    cosines and sines of beta = -pitch and gamma = roll are reused (default: computed)."""
+    R = _attitude(traj, R_world_from_body)
     a_dot = -np.asarray(traj.yaw_rate_rps, float)
-    b_dot = -_segment_gradient(traj.pitch_rad, traj.t_s, traj.segment)
-    g_dot = _segment_gradient(traj.roll_rad, traj.t_s, traj.segment)
-    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
-    return np.stack([g_dot - a_dot * sb, b_dot * cg + a_dot * cb * sg, -b_dot * sg + a_dot * cb * cg], axis=1)
+    pitch_dot, g_dot = _segment_gradient(np.stack([traj.pitch_rad, traj.roll_rad]), traj.t_s, traj.segment)
+    b_dot = -pitch_dot
+    cb, sb, cg, sg = R.cb, R.sb, R.cg, R.sg
+    out = np.empty((len(a_dot), 3))
+    a_cb = a_dot * cb
+    np.subtract(g_dot, a_dot * sb, out=out[:, 0])
+    np.add(b_dot * cg, a_cb * sg, out=out[:, 1])
+    np.add(-b_dot * sg, a_cb * cg, out=out[:, 2])
+    return out
+
+
+def _attitude(traj, R_world_from_body) -> Attitude:
+    if R_world_from_body is None:
+        return Attitude(traj.heading_rad, traj.pitch_rad, traj.roll_rad)
+    return R_world_from_body

@@ -158,6 +158,12 @@ def jittered_timestamps(t_true_s, sigma_s: float, rng: np.random.Generator) -> n
     if sigma_s <= 0 or len(t) < 2:
         return t.copy()
     gap = np.diff(t)
-    half = 0.25 * np.minimum(np.concatenate([gap[:1], gap]), np.concatenate([gap, gap[-1:]]))
-    j = rng.standard_normal(len(t)) * sigma_s
-    return t + np.clip(j, -half, half)
+    half = np.empty(len(t))  # the smaller neighbouring interval, one-sided at the ends
+    half[0], half[-1] = gap[0], gap[-1]
+    np.minimum(gap[:-1], gap[1:], out=half[1:-1])
+    half *= 0.25
+    j = rng.standard_normal(len(t))
+    j *= sigma_s
+    np.clip(j, -half, half, out=j)
+    j += t
+    return j
