@@ -82,7 +82,9 @@ def test_inertial_inputs_with_attitude_and_frame_folded_into_gain():
     assert np.array_equal(specific_force_body(traj, R), specific_force_body(traj))
     Rm = attitude(traj.heading_rad, traj.pitch_rad, traj.roll_rad)
     f = specific_force_body(traj)
-    assert np.allclose(f[:, 2] - 0.0, Rm.inv().apply([0.0, 0.0, G0])[:, 2], atol=1e-12)
+    gravity = Rm.inv().apply([0.0, 0.0, G0])  # plus the longitudinal (x) and lateral (y) accelerations
+    assert np.allclose(f - gravity, np.column_stack([traj.accel_long_mps2, traj.accel_lat_mps2, np.zeros(len(traj))]),
+                       atol=1e-12)
     # a part measuring body-frame input through a mount rotation == measuring the rotated input
     R_bp = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     part = SUITES["AK09916"].accelerometer.realize(np.random.default_rng(5))
