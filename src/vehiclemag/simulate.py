@@ -43,7 +43,7 @@ from vehiclemag.sensor_log import SensorLog, Stream
 from vehiclemag.sensors.gnss import simulate_gnss
 from vehiclemag.sensors.inertial import angular_rate_body, specific_force_body
 from vehiclemag.sensors.magnetometer import jittered_timestamps
-from vehiclemag.sensors._triad import Attitude, apply, apply_transpose, rows_matmul
+from vehiclemag.sensors._triad import BLOCK_ROWS, Attitude
 from vehiclemag.sensors.presets import SensorSuite, resolve_suite
 
 #: Stream -> fixed spawn index of its generator. Append new streams; never renumber.
@@ -111,6 +111,48 @@ class SimulationOptions:
     gnss: bool = True
 
 
+def _field_chain(R_wb: Attitude, b_world, b_traffic_world, R_bp, W, b_veh, C, currents, G, offset_T,
+                 drift) -> dict:
+    """Steps 1-5 of the module docstring for every sample: the truth columns ``b_earth_body_T``,
+    ``b_earth_phone_T``, ``b_traffic_phone_T``, ``b_sensor_phone_T`` and the magnetometer's clean
+    reading ``b_raw_clean_T`` (N, 3) each [T].
+
+    B_phone = R_pb (W (B_earth_body + B_traffic_body) + b + C^T I) with R_pb = R_bp^T, as
+    ``R_pb W R_bp (B_earth_phone + B_traffic_phone) + R_pb b + I (C R_bp)``, then
+    ``raw_clean = G B_phone + offset - drift``. b_traffic_world None: no traffic. Worked through
+    in blocks of :data:`BLOCK_ROWS` samples so that each block's products stay in cache.
+    """
+    n = len(b_world)
+    A_T = (R_bp.T @ W @ R_bp).T
+    c0 = R_bp.T @ b_veh
+    C_phone = C @ R_bp  # (K, 3)
+    names = ("b_earth_body_T", "b_earth_phone_T", "b_traffic_phone_T", "b_sensor_phone_T", "b_raw_clean_T")
+    cols = {k: np.empty((n, 3)) for k in names}
+    earth_body, earth_phone, traffic_phone, sensor, clean = cols.values()
+    work = np.empty((min(n, BLOCK_ROWS), 3))
+    for a in range(0, n, BLOCK_ROWS):
+        s = slice(a, a + BLOCK_ROWS)
+        w = work[:len(earth_body[s])]
+        R_wb.to_body_rows(b_world[s], s, earth_body[s])
+        np.matmul(earth_body[s], R_bp, out=earth_phone[s])  # rows: (R_bp^T v)^T = v^T R_bp
+        if b_traffic_world is None:
+            traffic_phone[s] = 0.0
+            w[...] = earth_phone[s]
+        else:
+            R_wb.to_body_rows(b_traffic_world[s], s, w)
+            np.matmul(w, R_bp, out=traffic_phone[s])
+            np.add(earth_phone[s], traffic_phone[s], out=w)
+        np.matmul(w, A_T, out=sensor[s])
+        sensor[s] += c0
+        if len(C_phone):
+            sensor[s] += currents[s] @ C_phone
+        np.matmul(sensor[s], G.T, out=clean[s])
+        clean[s] += offset_T
+        if drift is not None:
+            clean[s] -= drift[s]
+    return cols
+
+
 def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: EarthField | None = None,
              response: MountResponse | None = None, options: SimulationOptions = SimulationOptions(),
              date=None, disc: Discretization = Discretization()) -> SensorLog:
@@ -155,7 +197,6 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
         b_world = np.array(np.broadcast_to(np.asarray(earth_field.b_world_T, float), (n, 3)))
         earth_meta = _earth_summary(EarthField.from_enu(np.mean(b_world, axis=0), earth_field.model), date)
     R_wb = Attitude(traj.heading_rad, traj.pitch_rad, traj.roll_rad)
-    b_earth_body = R_wb.to_body(b_world)
     R_bp = mount.matrix
 
     # --- sources
@@ -163,29 +204,17 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
     if options.traffic is not None:
         offset_world = R_wb.to_world(mount.position_body_m(vehicle)) if vehicle is not None else np.zeros((n, 3))
         b_traffic_world = traffic_field_world(options.traffic, traj, b_world, offset_world)
-        b_traffic_body = R_wb.to_body(b_traffic_world)
     else:
-        b_traffic_world = np.zeros((n, 3))
-        b_traffic_body = np.zeros((n, 3))
+        b_traffic_world = None
 
-    # --- field at the sensor
-    # B_phone = R_pb (W (B_earth_body + B_traffic_body) + b + C^T I), with R_pb W folded into one matrix
-    b_earth_phone = apply_transpose(R_bp, b_earth_body)
-    b_traffic_phone = apply_transpose(R_bp, b_traffic_body)
-    b_sensor_phone = apply(R_bp.T @ W @ R_bp, b_earth_phone + b_traffic_phone)
-    b_sensor_phone += R_bp.T @ b_veh
-    if len(circuits):
-        b_sensor_phone += rows_matmul(currents, C @ R_bp)
-
-    # --- magnetometer
+    # --- field at the sensor and the magnetometer's clean reading
     mag = suite.magnetometer.realize(stream_rng(seed, "mag_part"))
     G = mag.gain
     drift = mag.bias_drift_T(stream_rng(seed, "mag_bias_walk"), t)
-    raw_clean = apply(G, b_sensor_phone)
-    raw_clean += mag.offset_T
-    if drift is not None:
-        raw_clean -= drift
-    raw, sat = mag.read(raw_clean, stream_rng(seed, "mag_noise"), rate)
+    fields = _field_chain(R_wb, b_world, b_traffic_world, R_bp, W, b_veh, C, currents, G, mag.offset_T, drift)
+    if b_traffic_world is None:
+        b_traffic_world = np.zeros((n, 3))
+    raw, sat = mag.read(fields["b_raw_clean_T"], stream_rng(seed, "mag_noise"), rate)
     t_mag = jittered_timestamps(t, suite.magnetometer.timestamp_jitter_s, stream_rng(seed, "mag_jitter"))
 
     W_eff = G @ R_bp.T @ W @ R_bp
@@ -219,10 +248,10 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
         "t_true_s": t_log,
         "heading_rad": np.asarray(traj.heading_rad, float), "pitch_rad": np.asarray(traj.pitch_rad, float),
         "roll_rad": np.asarray(traj.roll_rad, float), "speed_mps": np.asarray(traj.speed_mps, float),
-        "b_sensor_phone_T": b_sensor_phone, "b_earth_world_T": np.ascontiguousarray(b_world),
-        "b_earth_body_T": b_earth_body, "b_earth_phone_T": b_earth_phone,
-        "b_traffic_world_T": b_traffic_world, "b_traffic_phone_T": b_traffic_phone,
-        "hard_iron_eff_T": np.ascontiguousarray(hard_eff), "b_raw_clean_T": raw_clean,
+        "b_sensor_phone_T": fields["b_sensor_phone_T"], "b_earth_world_T": np.ascontiguousarray(b_world),
+        "b_earth_body_T": fields["b_earth_body_T"], "b_earth_phone_T": fields["b_earth_phone_T"],
+        "b_traffic_world_T": b_traffic_world, "b_traffic_phone_T": fields["b_traffic_phone_T"],
+        "hard_iron_eff_T": np.ascontiguousarray(hard_eff), "b_raw_clean_T": fields["b_raw_clean_T"],
     }
     labels = {}
     if len(circuits):

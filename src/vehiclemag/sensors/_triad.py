@@ -213,6 +213,12 @@ class Attitude:
         """R^T v for world vectors (N, 3) or one (3,) broadcast to N."""
         return self._by_blocks(_rotate_to_body, v_world)
 
+    def to_body_rows(self, v_world, rows: slice, out) -> np.ndarray:
+        """R^T v for the samples ``rows`` (a slice) only: ``v_world`` and ``out`` hold those rows
+        (k, 3). For callers that work through a drive block by block."""
+        _rotate_to_body(*self._trig[:, rows], v_world, out)
+        return out
+
     def _by_blocks(self, rotate, v) -> np.ndarray:
         # blocks of BLOCK_ROWS samples keep the temporaries in cache (~1.6x faster than whole columns)
         n = len(self.ca)
