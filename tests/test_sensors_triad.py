@@ -49,6 +49,8 @@ def test_attitude_rotations_and_up_vector():
     assert np.allclose(a.to_body(v), R.inv().apply(v), atol=1e-14)
     assert np.allclose(a.to_world([1.0, -2.0, 0.5]), R.apply([1.0, -2.0, 0.5]), atol=1e-14)  # one vector, broadcast
     assert np.allclose(a.up_in_body(G0), R.inv().apply([0.0, 0.0, G0]), atol=1e-13)
+    rows = a.to_body_rows(v[100:250], slice(100, 250), np.empty((150, 3)))  # one block of samples
+    assert np.array_equal(rows, a.to_body(v)[100:250])
 
 
 def test_output_stage_noise_quantization_saturation():
