@@ -94,3 +94,15 @@ def test_inertial_inputs_with_attitude_and_frame_folded_into_gain():
     a = part.measure(f, t, np.random.default_rng(6), 100.0, sensor_from_input=R_bp.T)
     b = part.measure(f @ R_bp, t, np.random.default_rng(6), 100.0)
     assert np.allclose(a[0], b[0], atol=part.spec.resolution * 1.01) and np.array_equal(a[1], b[1])
+
+
+def test_output_stage_with_the_input_stage_folded_in():
+    rng = np.random.default_rng(7)
+    n = BLOCK_ROWS + 123
+    x, G = rng.standard_normal((n, 3)), np.eye(3) + 0.01 * rng.standard_normal((3, 3))
+    bias, drift = rng.standard_normal(3), 1e-3 * rng.standard_normal((n, 3))
+    kw = dict(noise_sigma=0.01, resolution=1e-3, full_scale=2.5)
+    a = output_stage(x, np.random.default_rng(8), gain=G, offsets=(bias, drift), **kw)
+    b = output_stage(x @ G.T + bias + drift, np.random.default_rng(8), **kw)
+    assert np.allclose(a[0], b[0], atol=1.01e-3) and np.mean(a[0] == b[0]) > 0.999
+    assert np.mean(a[1] == b[1]) > 0.999

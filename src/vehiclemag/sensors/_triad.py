@@ -63,13 +63,16 @@ def random_walk(rng: np.random.Generator, t_s, sigma_per_sqrt_s) -> np.ndarray |
     return out
 
 
-def output_stage(x, rng: np.random.Generator, *, noise_sigma, resolution, full_scale):
+def output_stage(x, rng: np.random.Generator, *, noise_sigma, resolution, full_scale, gain=None, offsets=()):
     """Noise, quantization, saturation of readings ``x`` (N, 3); ``x`` is not modified.
 
     noise_sigma : (3,) per-sample 1-sigma [unit] (0: no noise).
     resolution : LSB [unit] (0: no quantization); values are rounded to the nearest LSB.
     full_scale : (3,) [unit] the rail; |value| beyond it reads as +-rail and is flagged
         (None or inf: never saturates).
+    gain, offsets : the part's input stage, folded in: the clean reading is
+        ``gain @ x + sum(offsets)`` (gain (3, 3), each offset (3,) or (N, 3)), computed block by
+        block and not stored (default: ``x`` is the clean reading).
     Returns (readings (N, 3), saturated (N,) bool: some axis at the rail).
 
     The noise is drawn straight into the output, sample by sample (x y z), in blocks of
@@ -84,14 +87,27 @@ def output_stage(x, rng: np.random.Generator, *, noise_sigma, resolution, full_s
     fs = None if full_scale is None else np.broadcast_to(np.asarray(full_scale, float), (3,))
     out = np.empty(x.shape)
     sat = np.zeros(len(x), bool)
+    gain_T = None if gain is None else np.asarray(gain, float).T
+    offsets = [np.asarray(c, float) for c in offsets]
+    clean = np.empty((min(len(x), BLOCK_ROWS), 3))
     for a in range(0, len(x), BLOCK_ROWS):
         o = out[a:a + BLOCK_ROWS]
+        if gain_T is None and not offsets:
+            c = x[a:a + BLOCK_ROWS]
+        else:
+            c = clean[:len(o)]
+            if gain_T is None:
+                c[...] = x[a:a + BLOCK_ROWS]
+            else:
+                np.matmul(x[a:a + BLOCK_ROWS], gain_T, out=c)
+            for off in offsets:
+                c += off if off.ndim == 1 else off[a:a + BLOCK_ROWS]
         if noisy:
             rng.standard_normal(out=o)
             o *= sig
-            o += x[a:a + BLOCK_ROWS]
+            o += c
         else:
-            o[...] = x[a:a + BLOCK_ROWS]
+            o[...] = c
         if quantized:
             o /= resolution
             np.rint(o, out=o)

@@ -26,7 +26,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from vehiclemag.errors import InputError
-from vehiclemag.sensors._triad import Attitude, apply, check_positive, misalignment_matrix, output_stage, random_walk, white_noise_sigma
+from vehiclemag.sensors._triad import Attitude, check_positive, misalignment_matrix, output_stage, random_walk, white_noise_sigma
 
 #: Standard gravity [m/s^2] (the local value differs by < 0.3 %).
 G0 = 9.80665
@@ -107,13 +107,11 @@ class InertialSensor:
         t = np.asarray(t_s, float)
         drift = random_walk(rng, t, self.spec.bias_random_walk)
         gain = self.gain if sensor_from_input is None else self.gain @ np.asarray(sensor_from_input, float)
-        clean = apply(gain, x)
-        clean += self.bias
-        if drift is not None:
-            clean += drift
         fs = None if np.isinf(self.spec.full_scale) else self.spec.full_scale
-        out, sat = output_stage(clean, rng, noise_sigma=white_noise_sigma(self.spec.noise_density, rate_hz),
-                                resolution=self.spec.resolution, full_scale=fs)
+        # clean = gain x + bias + drift, formed block by block inside the output stage
+        out, sat = output_stage(x, rng, noise_sigma=white_noise_sigma(self.spec.noise_density, rate_hz),
+                                resolution=self.spec.resolution, full_scale=fs, gain=gain,
+                                offsets=(self.bias,) if drift is None else (self.bias, drift))
         return out, sat, drift
 
 
