@@ -163,3 +163,51 @@ def test_mesh_magnet_far_field_and_exact_polyhedron():
     Bx = exact.getB(near)
     Bc = induced_field(sol, near)[:, :, 3]
     assert np.max(np.linalg.norm(Bc - Bx, axis=1) / np.linalg.norm(Bx, axis=1)) < 0.01
+
+
+def _flat_panel(lx, ly, nx, ny):
+    """A flat lx x ly panel in z = 0 cut into 2 nx ny right triangles."""
+    x = np.linspace(-lx / 2, lx / 2, nx + 1)
+    y = np.linspace(-ly / 2, ly / 2, ny + 1)
+    X, Y = np.meshgrid(x, y, indexing="ij")
+    v = np.column_stack([X.ravel(), Y.ravel(), np.zeros(X.size)])
+    idx = np.arange(len(v)).reshape(nx + 1, ny + 1)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
+    faces = np.concatenate([np.column_stack([a, b, c]), np.column_stack([a, c, d])])
+    return trimesh.Trimesh(v, faces, process=False)
+
+
+def test_magnet_by_panel_hard_iron_converges_under_grading():
+    """The presets' hard-iron offset is dominated by loudspeaker magnets a few cm from
+    door skins (README, mesh-refinement study). Small stand-in: the woofer's ferrite ring
+    (80/30 x 13 mm, J_r = 0.39 T, 17 A m^2) 4 cm above a 1.0 x 0.6 m, 0.7 mm, mu_r = 300
+    panel meshed as the presets are (0.2 m cells, 0.28 m hypotenuses); b at five points
+    0.6-1 m away. No closed form exists for a finite panel; the reference is the graded
+    split at grade 0.25 (3,060 triangles; 0.12 % from grade 0.18 at 6,672 triangles).
+    Measured max |b - b_ref| / |b_ref| at grades 1.0 / 0.7 / 0.5 / 0.35 without relaxation:
+    1.95 / 0.86 / 0.47 / 0.19 % (201 / 453 / 765 / 1,785 triangles: the error falls about
+    as grade^1.5-2); the default (grade 0.7, relaxed where the magnet's field is below
+    0.3 mT, 384 triangles) 2.06 %: the relaxation gives back the gain on this large flat
+    panel (the hatchback's front door with its neighbours gains 4x, README). Asserts: the
+    default within 3 %, and the error falls from grade 1.0 to 0.7 to 0.35 (no relaxation)
+    to below 0.5 %."""
+    ring = trimesh.creation.annulus(r_min=0.015, r_max=0.04, height=0.013)
+    veh = vehicle([
+        component("magnet", ring, mu_r=1.1, remanence_T=(0, 0, 0.39), position=(0.1, 0.05, 0.04)),
+        component("panel", _flat_panel(1.0, 0.6, 5, 3), kind="shell", mu_r=300.0, thickness_m=0.0007),
+    ])
+    pts = np.array([[0.7, 0, 0.4], [0, 0.6, 0.5], [-0.5, 0.3, 0.7], [0.3, -0.2, 0.9], [0.1, 0.05, -0.6]])
+
+    def hard_iron(disc):
+        return induced_field(solve_vehicle(veh, disc), pts)[:, :, 3]
+
+    ref = hard_iron(Discretization(contact_grade=0.25, contact_field_T=0.0, contact_min_edge_m=0.006))
+
+    def err(b):
+        return np.max(np.linalg.norm(b - ref, axis=1) / np.linalg.norm(ref, axis=1))
+
+    assert err(hard_iron(Discretization())) < 0.03
+    graded = [err(hard_iron(Discretization(contact_grade=g, contact_field_T=0.0, contact_min_edge_m=0.0125)))
+              for g in (1.0, 0.7, 0.35)]
+    assert graded[0] > graded[1] > graded[2], graded
+    assert graded[2] < 0.005, graded

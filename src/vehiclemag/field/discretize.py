@@ -29,6 +29,7 @@ import trimesh
 from scipy import sparse
 
 from vehiclemag.errors import InputError
+from vehiclemag.frames import MU0
 from vehiclemag.vehicle import Component, Vehicle
 
 
@@ -41,15 +42,26 @@ class Discretization:
     min_solid_cells : fewest cells of any solid part.
     near_ratio : exact cuboid field inside this many cell sizes, expansion beyond
         (see :mod:`vehiclemag.field.kernel`).
-    contact_grade, contact_min_edge_m : sheet triangles near permanent magnets
-        (|J_r| >= 0.05 T: a loudspeaker 3 cm behind a door skin) are split until no
-        edge exceeds ``contact_grade`` times their distance to the nearest magnet
-        cell, nor goes below ``contact_min_edge_m`` [m].
+    contact_grade, contact_field_T, contact_min_edge_m : sheet triangles near permanent
+        magnets (|J_r| >= 0.05 T: a loudspeaker 3 cm behind a door skin) are split until
+        no edge exceeds ``grade * d`` (``d`` the distance to the nearest magnet cell),
+        ``grade = contact_grade * sqrt(max(1, contact_field_T / |B_m|))`` with ``|B_m|``
+        the magnets' field at the triangle, nor goes below ``contact_min_edge_m`` [m]:
+        the error a triangle adds to the moment a magnet induces scales as
+        ``|B_m| (edge / d)^2``, so the grading relaxes where the magnets' field is weak
+        (a tweeter's, a multipole rotor's). Default from the study of a woofer 4 cm
+        from a door skin (tests/test_magnetostatics.py, README).
     contact_levels, contact_m : where a sheet and a permeable solid (mu_r >= 10)
         come closer than ``contact_m`` [m] (parts bolted together: a gearbox by a
         rail, a hub in a rim), the sheet triangles there are split (1 -> 4) and the
         solid's cubes split into 8, this many times. The mesh-refinement study
         showed such contacts dominating the discretization error at the mounts.
+    mount_grade, mount_min_edge_m : shell triangles are split until no edge exceeds
+        ``mount_grade`` times their distance to the vehicle's nearest mount point, nor
+        goes below ``mount_min_edge_m`` [m] (a 50 mm steering-column tube 0.1 m from its
+        mount, meshed at 0.2 m, changed W there by 1 % under refinement; against a fine
+        reference W at that mount is off by 1.9 % without this grading, 0.95 % at grade
+        1.0, 0.6 % at 0.5).
     focus_points_m, focus_radius_m, focus_edge_m : optional local refinement: shell
         triangles whose centroid lies within ``focus_radius_m`` of any of the points
         (a flat tuple x0, y0, z0, x1, ...) are split until no edge exceeds
@@ -63,8 +75,11 @@ class Discretization:
     near_ratio: float = 4.0
     contact_levels: int = 1
     contact_m: float = 0.05
-    contact_grade: float = 1.0
+    contact_grade: float = 0.7
     contact_min_edge_m: float = 0.025
+    contact_field_T: float = 3e-4
+    mount_grade: float = 0.7
+    mount_min_edge_m: float = 0.05
     focus_points_m: tuple = ()
     focus_radius_m: float = 0.0
     focus_edge_m: float = 0.0
@@ -222,20 +237,36 @@ def shell_triangles(component: Component, edge_m: float):
     return v, f
 
 
+def split_until(v, f, max_edge, iterations: int = 8):
+    """Split (1 -> 4) every triangle whose longest edge exceeds ``max_edge(centroids)``
+    [m], repeatedly, until none does (or after ``iterations`` rounds)."""
+    for _ in range(iterations):
+        tri = v[f]
+        longest = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
+        sel = np.flatnonzero(longest > max_edge(tri.mean(axis=1)))
+        if sel.size == 0:
+            break
+        v, f = trimesh.remesh.subdivide(v, f, face_index=sel)
+    return v, f
+
+
 def focus_refine(v, f, disc: Discretization):
     """Split triangles near ``disc.focus_points_m`` until their edges are <= ``focus_edge_m``."""
     if not disc.focus_points_m or disc.focus_radius_m <= 0 or disc.focus_edge_m <= 0:
         return v, f
     pts = np.asarray(disc.focus_points_m, dtype=float).reshape(-1, 3)
-    for _ in range(6):
-        tri = v[f]
-        longest = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
-        near = _distance_to_points(tri.mean(axis=1), pts) < disc.focus_radius_m
-        sel = np.flatnonzero(near & (longest > disc.focus_edge_m))
-        if sel.size == 0:
-            break
-        v, f = trimesh.remesh.subdivide(v, f, face_index=sel)
-    return v, f
+    return split_until(v, f, lambda c: np.where(_distance_to_points(c, pts) < disc.focus_radius_m,
+                                                disc.focus_edge_m, np.inf), iterations=6)
+
+
+def mount_refine(v, f, mounts_m, disc: Discretization):
+    """Split triangles until no edge exceeds ``mount_grade`` times the distance to the
+    nearest mount point (nor goes below ``mount_min_edge_m``): a piecewise uniform
+    sheet seen from closer than its triangle size shows its discreteness."""
+    if len(mounts_m) == 0 or disc.mount_grade <= 0:
+        return v, f
+    return split_until(v, f, lambda c: np.maximum(disc.mount_grade * _distance_to_points(c, mounts_m),
+                                                  disc.mount_min_edge_m))
 
 
 def solid_cells(component: Component, pitch_m: float, min_cells: int):
@@ -285,23 +316,48 @@ def _distance_to_points(query, points):
     return cKDTree(points).query(query)[0]
 
 
-def graded_split(v, f, sources, disc: Discretization):
-    """Split sheet triangles near solid cells until each edge is at most
-    ``contact_grade`` times the triangle's distance to the nearest cell (and not below
-    ``contact_min_edge_m``): a magnet or a permeable part a few centimetres from a
-    panel magnetizes it over a patch of that size, which 0.2 m triangles cannot resolve."""
-    if len(sources) == 0 or disc.contact_grade <= 0:
+def magnet_field_T(points, magnets) -> np.ndarray:
+    """|B| [T] at points (P, 3) of the magnets' cells as point dipoles, ``magnets`` =
+    (cell centres (n, 3), cell moments (n, 3) [A m^2]) (the dipole field is within a few
+    % of the cells' own from two cell sizes out, enough to steer a mesh grading)."""
+    centres, moments = magnets
+    B = np.zeros((len(points), 3))
+    for c, m in zip(centres, moments):
+        r = points - c
+        r2 = np.einsum("pi,pi->p", r, r)
+        B += 1e-7 * (3.0 * r * (r @ m)[:, None] / r2[:, None] ** 2.5 - m / r2[:, None] ** 1.5)
+    return np.linalg.norm(B, axis=1)
+
+
+def graded_split(v, f, magnets, disc: Discretization):
+    """Split sheet triangles near permanent magnets (see :class:`Discretization`): no edge
+    longer than ``grade * d`` (``d`` the distance to the nearest magnet cell), with
+    ``grade = contact_grade * max(1, sqrt(contact_field_T / |B_magnets|))``, and not
+    below ``contact_min_edge_m``. A magnet a few centimetres from a panel magnetizes it
+    over a patch that spreads some ``mu_r t`` (0.1-0.2 m) along the sheet, which 0.2 m
+    triangles cannot resolve; the error a triangle adds to the induced moment scales as
+    ``|B_magnets| (edge / d)^2``, so the grading relaxes where the magnets' field is weak."""
+    centres, moments = magnets
+    if len(centres) == 0 or disc.contact_grade <= 0:
         return v, f
-    for _ in range(8):
-        tri = v[f]
-        longest = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
-        dist = _distance_to_points(tri.mean(axis=1), sources)
-        target = np.maximum(disc.contact_grade * dist, disc.contact_min_edge_m)
-        sel = np.flatnonzero(longest > target)
-        if sel.size == 0:
-            break
-        v, f = trimesh.remesh.subdivide(v, f, face_index=sel)
-    return v, f
+
+    def max_edge(centroid):
+        field = magnet_field_T(centroid, magnets)
+        relax = np.sqrt(np.maximum(1.0, disc.contact_field_T / np.maximum(field, 1e-30)))
+        return np.maximum(disc.contact_grade * relax * _distance_to_points(centroid, centres),
+                          disc.contact_min_edge_m)
+
+    return split_until(v, f, max_edge)
+
+
+def magnet_cells(cell_parts):
+    """(cell centres (n, 3), cell moments (n, 3) [A m^2]) of the permanent magnets
+    (|J_r| >= 0.05 T: loudspeakers, motor magnets) among the solids."""
+    parts = [(c, jr * np.prod(d, axis=1)[:, None] / MU0) for c, d, _a, _chi, jr, _idx in cell_parts
+             if np.linalg.norm(jr[0]) >= 0.05]
+    if not parts:
+        return np.zeros((0, 3)), np.zeros((0, 3))
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
 
 def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
@@ -311,7 +367,7 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
         return np.concatenate(parts) if parts else np.zeros((0, 3))
 
     #: permanent magnets (|J_r| >= 0.05 T: loudspeakers, motor magnets) drive the graded split
-    magnet_centers = centers(lambda p: np.linalg.norm(p[4][0]) >= 0.05)
+    magnets = magnet_cells(cell_parts)
     for level in range(max(disc.contact_levels, 1)):
         first = level == 0
         permeable_centers = (centers(lambda p: np.trace(p[3][0]) / 3 >= 9.0)
@@ -327,7 +383,7 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
             if near.any():
                 v, f = trimesh.remesh.subdivide(v, f, face_index=np.flatnonzero(near))
             if first:
-                v, f = graded_split(v, f, magnet_centers, disc)
+                v, f = graded_split(v, f, magnets, disc)
             n = len(f)
             t, chi, jr, idx = rest
             new_sheets.append((v, f, np.full(n, t[0]), np.broadcast_to(chi[0], (n, 3, 3)),
@@ -375,6 +431,7 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
     """Sheets and cells of every magnetic component (non-magnetic parts get none)."""
     names = []
     sheet_parts, cell_parts = [], []
+    mounts_m = np.array([m.position_body_m for m in vehicle.mounts.values()]).reshape(-1, 3)
     for comp in vehicle.magnetic_components:
         idx = len(names)
         names.append(comp.name)
@@ -382,6 +439,7 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
         jr = comp.R_body_from_component.apply(comp.material.remanence_T)
         if comp.kind == "shell":
             v, f = focus_refine(*shell_triangles(comp, disc.shell_edge_m), disc)
+            v, f = mount_refine(v, f, mounts_m, disc)
             n = len(f)
             sheet_parts.append((v, f, np.full(n, comp.thickness_m), np.broadcast_to(chi, (n, 3, 3)),
                                 np.broadcast_to(jr, (n, 3)), np.full(n, idx)))

@@ -207,9 +207,11 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     model = discretize(vehicle, disc) if model is None else model
     A = assemble_operator(model, disc.near_ratio)
     rhs = right_hand_sides(vehicle, model)
-    lu = scipy.linalg.lu_factor(A, overwrite_a=True, check_finite=False)
+    # A is C-ordered, so A.T is a Fortran-ordered view LAPACK factors in place (factoring
+    # A itself would copy it: twice the memory); solve A x = rhs as (A^T)^T x = rhs
+    lu = scipy.linalg.lu_factor(A.T, overwrite_a=True, check_finite=False)
     del A
-    x = scipy.linalg.lu_solve(lu, rhs, check_finite=False)
+    x = scipy.linalg.lu_solve(lu, rhs, trans=1, check_finite=False)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,
