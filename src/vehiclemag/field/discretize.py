@@ -337,7 +337,7 @@ def graded_split(v, f, magnets, disc: Discretization):
     over a patch that spreads some ``mu_r t`` (0.1-0.2 m) along the sheet, which 0.2 m
     triangles cannot resolve; the error a triangle adds to the induced moment scales as
     ``|B_magnets| (edge / d)^2``, so the grading relaxes where the magnets' field is weak."""
-    centres, moments = magnets
+    centres = magnets[0]
     if len(centres) == 0 or disc.contact_grade <= 0:
         return v, f
 
