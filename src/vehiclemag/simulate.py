@@ -27,6 +27,7 @@ fixed index per stream (:data:`STREAM_SEEDS`), so adding a stream never changes 
 from __future__ import annotations
 
 import platform
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -153,6 +154,20 @@ def _field_chain(R_wb: Attitude, b_world, b_traffic_world, R_bp, W, b_veh, C, cu
     return cols
 
 
+def _inertial_streams(suite, traj, R_wb, R_bp, t, t_log, rate, seed):
+    """Accelerometer and gyroscope streams (body-frame inputs; R_pb = R_bp^T is folded into
+    each part's gain) and their metadata."""
+    acc = suite.accelerometer.realize(stream_rng(seed, "acc_part"))
+    gyr = suite.gyroscope.realize(stream_rng(seed, "gyro_part"))
+    f_meas, f_sat, _ = acc.measure(specific_force_body(traj, R_wb), t, stream_rng(seed, "acc"), rate,
+                                   sensor_from_input=R_bp.T)
+    w_meas, w_sat, _ = gyr.measure(angular_rate_body(traj, R_wb), t, stream_rng(seed, "gyro"), rate,
+                                   sensor_from_input=R_bp.T)
+    return (Stream("acc", {"t_s": t_log, "f_mps2": f_meas, "saturated": f_sat}, copy=False),
+            Stream("gyro", {"t_s": t_log, "w_radps": w_meas, "saturated": w_sat}, copy=False),
+            {"accelerometer": acc.as_dict(), "gyroscope": gyr.as_dict()})
+
+
 def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: EarthField | None = None,
              response: MountResponse | None = None, options: SimulationOptions = SimulationOptions(),
              date=None, disc: Discretization = Discretization()) -> SensorLog:
@@ -198,6 +213,13 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
         earth_meta = _earth_summary(EarthField.from_enu(np.mean(b_world, axis=0), earth_field.model), date)
     R_wb = Attitude(traj.heading_rad, traj.pitch_rad, traj.roll_rad)
     R_bp = mount.matrix
+    # the accelerometer and gyroscope depend only on the trajectory and their own random
+    # streams: they run in a second thread while this one does the magnetic chain (numpy
+    # and the generators release the GIL; the log is the same as computed in sequence)
+    imu_job = None
+    if options.imu:
+        pool = ThreadPoolExecutor(max_workers=1)
+        imu_job = pool.submit(_inertial_streams, suite, traj, R_wb, R_bp, t, t_log, rate, seed)
 
     # --- sources
     currents = circuit_currents(circuits, traj, options.currents, stream_rng(seed, "currents"))
@@ -226,18 +248,12 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
     streams = {"mag": Stream("mag", {"t_s": t_mag, "b_T": raw, "saturated": sat}, copy=False)}
     part_meta = {"magnetometer": mag.as_dict()}
 
-    # --- inertial
-    if options.imu:
-        # body-frame inputs; R_pb = R_bp^T is folded into each part's gain
-        acc = suite.accelerometer.realize(stream_rng(seed, "acc_part"))
-        gyr = suite.gyroscope.realize(stream_rng(seed, "gyro_part"))
-        f_meas, f_sat, _ = acc.measure(specific_force_body(traj, R_wb), t, stream_rng(seed, "acc"), rate,
-                                       sensor_from_input=R_bp.T)
-        w_meas, w_sat, _ = gyr.measure(angular_rate_body(traj, R_wb), t, stream_rng(seed, "gyro"), rate,
-                                       sensor_from_input=R_bp.T)
-        streams["acc"] = Stream("acc", {"t_s": t_log, "f_mps2": f_meas, "saturated": f_sat}, copy=False)
-        streams["gyro"] = Stream("gyro", {"t_s": t_log, "w_radps": w_meas, "saturated": w_sat}, copy=False)
-        part_meta.update(accelerometer=acc.as_dict(), gyroscope=gyr.as_dict())
+    # --- inertial (computed on the second core meanwhile, see _inertial_streams)
+    if imu_job is not None:
+        acc_stream, gyro_stream, imu_meta = imu_job.result()
+        pool.shutdown()
+        streams["acc"], streams["gyro"] = acc_stream, gyro_stream
+        part_meta.update(imu_meta)
     if options.gnss:
         g = simulate_gnss(suite.gnss, traj, stream_rng(seed, "gnss"))
         g.pop("index")

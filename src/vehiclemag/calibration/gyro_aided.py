@@ -97,11 +97,12 @@ def _search_angles(cost, t_rel, max_drift_radps, *, first_window_s=300.0, grid_m
         step = min(max_drift_radps / 20, spacing / 10)
         grid = np.arange(lo, hi + step / 2, step)
         beta = float(grid[int(np.argmin([cost((k, x), rows) for x in grid]))])
+        last = window >= T  # intermediate windows only need the basin: a looser polish
         opt = minimize(lambda x: cost(x, rows), x0=[k, beta], method="Nelder-Mead",
-                       options={"xatol": 1e-6, "fatol": 0.0, "maxfev": 400,
+                       options={"xatol": 1e-6 if last else 1e-4, "fatol": 0.0, "maxfev": 400 if last else 120,
                                 "initial_simplex": [[k, beta], [k + 0.01, beta], [k, beta + step]]})
         k, beta = (float(v) for v in opt.x)
-        if window >= T:
+        if last:
             return k, beta, step
         window = min(4 * window, T)
         lo, hi = beta - 2 * spacing / 4, beta + 2 * spacing / 4

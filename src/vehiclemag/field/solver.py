@@ -127,14 +127,18 @@ def assemble_operator(model: Model, near_ratio: float) -> np.ndarray:
 
 def _parallel(func, items) -> None:
     """Run ``func`` over ``items`` on a thread per core: the work is numpy on large
-    arrays, which releases the GIL, and every item writes its own rows."""
+    arrays, which releases the GIL, and every item writes its own rows. BLAS is held to
+    one thread meanwhile: its own threads on top of these oversubscribe the cores (the
+    hatchback assembly took 25 s that way, 15 s without)."""
+    from threadpoolctl import threadpool_limits
+
     items = list(items)
     workers = min(len(items), os.cpu_count() or 1)
     if workers <= 1:
         for it in items:
             func(it)
         return
-    with ThreadPoolExecutor(max_workers=workers) as pool:
+    with threadpool_limits(limits=1, user_api="blas"), ThreadPoolExecutor(max_workers=workers) as pool:
         for _ in pool.map(func, items):
             pass
 
@@ -207,11 +211,8 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     model = discretize(vehicle, disc) if model is None else model
     A = assemble_operator(model, disc.near_ratio)
     rhs = right_hand_sides(vehicle, model)
-    # A is C-ordered, so A.T is a Fortran-ordered view LAPACK factors in place (factoring
-    # A itself would copy it: twice the memory); solve A x = rhs as (A^T)^T x = rhs
-    lu = scipy.linalg.lu_factor(A.T, overwrite_a=True, check_finite=False)
+    x = solve_dense(A, rhs)
     del A
-    x = scipy.linalg.lu_solve(lu, rhs, trans=1, check_finite=False)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,
@@ -221,6 +222,43 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
         circuit_names=vehicle.circuit_names(),
         solve_seconds=time.perf_counter() - t0,
     )
+
+
+#: relative residual at which the mixed-precision refinement stops (float64 round-off level)
+REFINE_TOL = 1e-12
+REFINE_MAX_ITER = 10
+
+
+def solve_dense(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """Solve ``A x = rhs`` (A (n, n) C-ordered float64, rhs (n, k)) to float64 accuracy.
+
+    Mixed precision (as LAPACK's ``dsgesv``): LU of a float32 copy (half the time and
+    memory traffic of the float64 LU that dominates a vehicle solve), then iterative
+    refinement with float64 residuals, ``x += LU32⁻¹ (rhs − A x)``, until the residual is
+    below ``REFINE_TOL`` relative; each step gains ``~cond(A) · 6e-8``. If that does not
+    converge in ``REFINE_MAX_ITER`` steps (cond(A) near 1e7) the float64 LU is used,
+    factored in place (A is overwritten then)."""
+    rhs = np.asarray(rhs, float)
+    vec = rhs.ndim == 1
+    b = rhs[:, None] if vec else rhs
+    # A is C-ordered, so A.T is a Fortran-ordered view: its float32 copy is Fortran-ordered
+    # and LAPACK factors it in place; A x = b is solved as (A^T)^T x = b (trans=1)
+    lu32 = scipy.linalg.lu_factor(A.T.astype(np.float32, order="F"), overwrite_a=True, check_finite=False)
+
+    def solve32(r):
+        return scipy.linalg.lu_solve(lu32, r.astype(np.float32), trans=1, check_finite=False).astype(float)
+
+    x = solve32(b)
+    norm_b = np.maximum(np.linalg.norm(b, axis=0), np.finfo(float).tiny)
+    for _ in range(REFINE_MAX_ITER):
+        r = b - A @ x
+        if np.all(np.linalg.norm(r, axis=0) <= REFINE_TOL * norm_b):
+            return x[:, 0] if vec else x
+        x += solve32(r)
+    lu32 = None  # free it before the float64 LU
+    lu = scipy.linalg.lu_factor(A.T, overwrite_a=True, check_finite=False)
+    x = scipy.linalg.lu_solve(lu, b, trans=1, check_finite=False)
+    return x[:, 0] if vec else x
 
 
 def induced_field(solution: VehicleSolution, points_body_m) -> np.ndarray:
