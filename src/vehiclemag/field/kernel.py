@@ -35,13 +35,21 @@ NEAR_RATIO = 4.0
 
 
 def dipole_tensor(d, volume):
-    """``N`` of a point dipole of volume ``V`` [m^3] at displacements ``d`` (..., 3) [m]."""
+    """``N`` of a point dipole of volume ``V`` [m^3] at displacements ``d`` (..., 3) [m]:
+    ``N = -V (3 d dᵀ - r² I) / (4π r⁵)``, its six distinct entries computed directly."""
     d = np.asarray(d, dtype=float)
-    r2 = np.einsum("...i,...i->...", d, d)[..., None, None]
-    dd = d[..., :, None] * d[..., None, :]
-    eye = np.eye(3)
-    vol = np.asarray(volume, dtype=float)[..., None, None]
-    return -vol * (3.0 * dd - r2 * eye) / (4.0 * np.pi * r2**2.5)
+    x, y, z = d[..., 0], d[..., 1], d[..., 2]
+    r2 = x * x + y * y + z * z
+    c = np.asarray(volume, dtype=float) / (-4.0 * np.pi * r2 * r2 * np.sqrt(r2))
+    out = np.empty(d.shape[:-1] + (3, 3))
+    c3 = 3.0 * c
+    out[..., 0, 0] = c * (3.0 * x * x - r2)
+    out[..., 1, 1] = c * (3.0 * y * y - r2)
+    out[..., 2, 2] = c * (3.0 * z * z - r2)
+    out[..., 0, 1] = out[..., 1, 0] = c3 * x * y
+    out[..., 0, 2] = out[..., 2, 0] = c3 * x * z
+    out[..., 1, 2] = out[..., 2, 1] = c3 * y * z
+    return out
 
 
 def far_tensor(d, dims, axes):
