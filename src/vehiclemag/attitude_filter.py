@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vehiclemag.calibration.gyro_aided import relative_heading
 from vehiclemag.errors import InputError
 
 #: Standard gravity [m/s²].
@@ -137,11 +138,10 @@ def up_rate_bias(t_s, gyro_radps, gravity_dir, course_rad, speed_mps, *, min_spe
     ok = np.isfinite(course) & np.isfinite(speed)
     if ok.sum() < 3 or t[-1] - t[0] < 3 * step_s:
         return 0.0, np.inf, 0
-    w_up = -np.einsum("ij,ij->i", np.asarray(gyro_radps, float), np.asarray(gravity_dir, float))
     tk = np.arange(t[0], t[-1], step_s)
     cu = np.interp(tk, t[ok], np.unwrap(course[ok]))
     sp = np.interp(tk, t[ok], speed[ok])
-    cum = np.concatenate([[0.0], np.cumsum(0.5 * (w_up[1:] + w_up[:-1]) * np.diff(t))])
+    cum = -relative_heading(t, gyro_radps, gravity_dir)  # ∫ ω_up dt
     use = (sp[1:] >= min_speed_mps) & (sp[:-1] >= min_speed_mps)
     r = (np.diff(np.interp(tk, t, cum)) + np.diff(cu))[use] / step_s
     if r.size < 10:

@@ -347,9 +347,8 @@ def gravity_for(data: CalibrationData, R_bp, *, tilt: str, tau_s: float, truth_g
 
 
 def resolve_tilt(tilt: str, data: CalibrationData) -> str:
-    """``"auto"`` -> ``"imu"`` when the log has accelerometer and gyroscope, else ``"accelerometer"``."""
-    if tilt not in TILT_MODES:
-        raise InputError(f"evaluate: tilt {tilt!r} not in {', '.join(TILT_MODES)}")
+    """``"auto"`` -> ``"imu"`` when the log has accelerometer and gyroscope, else ``"accelerometer"``
+    (``tilt`` one of :data:`TILT_MODES`, checked by the caller)."""
     if tilt == "auto":
         return "imu" if data.f_mps2 is not None and data.gyro_radps is not None else "accelerometer"
     if tilt == "imu" and (data.f_mps2 is None or data.gyro_radps is None):

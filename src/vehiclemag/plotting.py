@@ -34,10 +34,12 @@ def _colour(name: str):
     return _COLOURS[name]
 
 
-def _save(fig, path) -> Path:
+def _save(fig, path, *, dpi=DPI, bbox_inches="tight") -> Path:
+    """Lay the figure out, write it (parents created) and close it."""
+    fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    fig.savefig(path, dpi=dpi, bbox_inches=bbox_inches)
     _pyplot().close(fig)
     return path
 
@@ -69,7 +71,6 @@ def paper_steps(cases, path, *, titles=("raw", "centred", "rotated", "scaled")) 
                 ax.set_ylabel(case.get("label", f"case {i + 1}") + "\ny [µT]", fontsize=8)
             if i == n - 1:
                 ax.set_xlabel("x [µT]", fontsize=8)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -98,7 +99,6 @@ def lines(path, x, series, *, xlabel, ylabel, title="", logx=False, logy=False, 
         ax.set_title(title, fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -116,7 +116,6 @@ def grouped_points(path, groups, series, *, ylabel, title="") -> Path:
         ax.set_title(title, fontsize=10)
     ax.grid(True, axis="y", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -142,7 +141,6 @@ def heading_error_over_time(path, t_s, errors_deg, *, title="", test_start_s=Non
     axes[-1, 0].set_xlabel("time [s]")
     if title:
         axes[0, 0].set_title(title, fontsize=10)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -177,7 +175,6 @@ def field_clouds(path, raw_uT, corrected_uT, *, plane_axes=(0, 1), radius_uT=Non
         ax.axis("off")
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -196,7 +193,6 @@ def route_coloured(path, x_m, y_m, values, *, label="|heading error| [deg]", tit
     ax.set_ylabel("y [m]")
     if title:
         ax.set_title(title, fontsize=10)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -229,7 +225,6 @@ def heatmaps(path, panels, *, extent, xlabel, ylabel, title="", markers=None) ->
         ax.axis("off")
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -244,7 +239,6 @@ def bars(path, labels, values, *, ylabel, title="", errors=None) -> Path:
     if title:
         ax.set_title(title, fontsize=10)
     ax.grid(True, axis="y", alpha=0.3)
-    fig.tight_layout()
     return _save(fig, path)
 
 
@@ -283,8 +277,4 @@ def batch_figure(report: dict, path) -> Path:
     if axes[0, 0].get_legend_handles_labels()[0]:
         axes[0, 0].legend(fontsize=7, ncol=min(3, max(1, len(methods))), loc="best")
     fig.suptitle(f"batch {report.get('name') or ''}: {report['runs']} runs (median, 25-75 %)", fontsize=10)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path, dpi=110, bbox_inches=None)

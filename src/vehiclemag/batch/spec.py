@@ -303,30 +303,30 @@ def _levels(grid: dict, name: str, w: _Where) -> list:
     return value
 
 
+def _names(table, key, noun, known, *, default, all_names, w):
+    """``[evaluation].<key>``: "all" (``all_names``), one name or a non-empty list of names,
+    each in ``known``; an error names the key (and index) otherwise."""
+    names = table.get(key, default)
+    if names == "all":
+        names = list(all_names)
+    if isinstance(names, str):
+        names = [names]
+    if not isinstance(names, list) or not names:
+        raise w.error(f"evaluation.{key}", f"{names!r}: expected \"all\" or a list of {noun} names")
+    for i, m in enumerate(names):
+        if m not in known:
+            raise w.error(f"evaluation.{key}[{i}]", f"unknown {noun} {m!r}; {key}: {', '.join(known)}")
+    return names
+
+
 def _evaluation(table: dict, w: _Where) -> Evaluation:
     from vehiclemag.batch.evaluate import DEFAULT_METHODS, METHODS, METRICS
 
     _check_keys(table, _EVAL_KEYS, "[evaluation]", w)
-    methods = table.get("methods", "all")
-    if methods == "all":
-        methods = list(DEFAULT_METHODS)
-    if isinstance(methods, str):
-        methods = [methods]
-    if not isinstance(methods, list) or not methods:
-        raise w.error("evaluation.methods", f"{methods!r}: expected \"all\" or a list of method names")
-    for i, m in enumerate(methods):
-        if m not in METHODS:
-            raise w.error(f"evaluation.methods[{i}]", f"unknown method {m!r}; methods: {', '.join(METHODS)}")
-    metrics = table.get("metrics", ["heading_rmse_deg", "heading_p95_deg", "heading_max_deg"])
-    if metrics == "all":
-        metrics = [m for m in METRICS if m != "reason"]
-    if isinstance(metrics, str):
-        metrics = [metrics]
-    if not isinstance(metrics, list) or not metrics:
-        raise w.error("evaluation.metrics", f"{metrics!r}: expected \"all\" or a list of metric names")
-    for i, m in enumerate(metrics):
-        if m not in METRICS:
-            raise w.error(f"evaluation.metrics[{i}]", f"unknown metric {m!r}; metrics: {', '.join(METRICS)}")
+    methods = _names(table, "methods", "method", METHODS, default="all", all_names=list(DEFAULT_METHODS), w=w)
+    metrics = _names(table, "metrics", "metric", METRICS,
+                     default=["heading_rmse_deg", "heading_p95_deg", "heading_max_deg"],
+                     all_names=[m for m in METRICS if m != "reason"], w=w)
     tf = table.get("train_fraction", 0.3)
     if isinstance(tf, bool) or not isinstance(tf, (int, float)) or not 0 < tf < 1:
         raise w.error("evaluation.train_fraction", f"{tf!r}: expected a fraction in (0, 1)")

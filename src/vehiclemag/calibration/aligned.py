@@ -50,7 +50,7 @@ from .base import Calibrator
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage
 from .gnss_aided import gate_course
-from .magnitude import MagnitudeCalibrator, level_basis
+from .magnitude import MagnitudeCalibrator, level_basis, level_components
 from .result import CalibrationResult
 
 SHAPES = ("magnitude", "ellipse", "gyro")
@@ -64,14 +64,9 @@ def _rz(a: float) -> np.ndarray:
 def level_azimuth(m_T, gravity_dir, q) -> np.ndarray:
     """Tilt-compensated azimuth (N,) [rad] of corrected fields ``m_T`` (N, 3, sensor frame) in
     the level basis ``q`` (rows e1, e2, up): the horizontal part of ``m`` (⊥ the per-sample
-    gravity) on e1 projected ⊥ that gravity and on ``up × e1``."""
-    m = np.asarray(m_T, float)
-    up = -np.asarray(gravity_dir, float)
-    up = up / np.linalg.norm(up, axis=1, keepdims=True)
-    e1 = q[0] - (up @ q[0])[:, None] * up
-    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
-    e2 = np.cross(up, e1)
-    return np.arctan2(np.einsum("ij,ij->i", m, e2), np.einsum("ij,ij->i", m, e1))
+    gravity) on e1 projected ⊥ that gravity and on ``up × e1`` (:func:`.magnitude.level_components`)."""
+    h = level_components(m_T, gravity_dir, q)
+    return np.arctan2(h[:, 1], h[:, 0])
 
 
 def align_heading_gnss(azimuth_rad, course_rad, declination_rad: float, *, n_eff: float | None = None):

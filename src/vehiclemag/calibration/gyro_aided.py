@@ -45,7 +45,7 @@ from scipy.optimize import minimize
 from .base import Calibrator
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage
-from .magnitude import level_basis
+from .magnitude import level_basis, level_components
 from .result import CalibrationResult, Diagnostics
 
 
@@ -55,17 +55,6 @@ def relative_heading(t_s, gyro_radps, gravity_dir) -> np.ndarray:
     w_up = -np.einsum("ij,ij->i", np.asarray(gyro_radps, float), np.asarray(gravity_dir, float))
     t = np.asarray(t_s, float)
     return -np.concatenate([[0.0], np.cumsum(0.5 * (w_up[1:] + w_up[:-1]) * np.diff(t))])
-
-
-def _level_components(v_T, gravity_dir, q):
-    """Components (N, 2) of sensor-frame vectors on the per-sample level axes: ``q[0]``
-    projected ⊥ the sample's vertical, and ``up × e1`` (as :func:`.aligned.level_azimuth`)."""
-    up = -np.asarray(gravity_dir, float)
-    up = up / np.linalg.norm(up, axis=1, keepdims=True)
-    e1 = q[0] - (up @ q[0])[:, None] * up
-    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
-    e2 = np.cross(up, e1)
-    return np.column_stack([np.einsum("ij,ij->i", v_T, e1), np.einsum("ij,ij->i", v_T, e2)])
 
 
 def _residual_ss(p_T, phi_rad) -> float:
@@ -155,7 +144,7 @@ class GyroAidedCalibrator(Calibrator):
         c_up = float((b @ q[2]).mean() - b_up)
         # tilt-compensated, per sample (as the headings are computed later, see
         # aligned.level_azimuth), around the vertical hard iron completed from the model
-        p = _level_components(b - c_up * q[2], g, q)
+        p = level_components(b - c_up * q[2], g, q)
         t_rel = data.t_s - data.t_s[0]
 
         def cost(x, rows=slice(None)):

@@ -60,6 +60,19 @@ def level_basis(gravity_dir_sensor) -> np.ndarray:
     return np.stack([e1, np.cross(up, e1), up])
 
 
+def level_components(v_T, gravity_dir, q) -> np.ndarray:
+    """Components (N, 2) of sensor-frame vectors (N, 3) on the per-sample level axes:
+    ``e1`` = ``q[0]`` (the level basis, :func:`level_basis`) projected ⊥ each sample's
+    vertical (−gravity), and ``e2 = up × e1`` — the tilt compensation of every heading."""
+    v = np.asarray(v_T, float)
+    up = -np.asarray(gravity_dir, float)
+    up = up / np.linalg.norm(up, axis=1, keepdims=True)
+    e1 = q[0] - (up @ q[0])[:, None] * up
+    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
+    e2 = np.cross(up, e1)
+    return np.column_stack([np.einsum("ij,ij->i", v, e1), np.einsum("ij,ij->i", v, e2)])
+
+
 def fit_magnitude_3d(b_T, b_total_T, *, gravity_dir=None, inclination_rad=None, init=None):
     """3D form on readings (N, 3) [T]. Returns (S (3,3), c (3,), least_squares result)."""
     b = np.asarray(b_T, float) / b_total_T  # work in units of the model field

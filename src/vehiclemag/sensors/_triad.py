@@ -166,26 +166,6 @@ def apply_transpose(M, v) -> np.ndarray:
     return np.einsum("nji,nj->ni", M, v)
 
 
-def attitude_matrices(heading_rad, pitch_rad, roll_rad) -> np.ndarray:
-    """``R_world_from_body`` (N, 3, 3) of :func:`vehiclemag.frames.attitude`, in closed form
-    (Rz(pi/2 - psi) Ry(-theta) Rx(phi)); scipy's from_euler is ~30x slower for long drives."""
-    a = np.pi / 2 - np.asarray(heading_rad, float)
-    b = -np.asarray(pitch_rad, float)
-    g = np.asarray(roll_rad, float)
-    ca, sa, cb, sb, cg, sg = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(g), np.sin(g)
-    R = np.empty(a.shape + (3, 3))
-    R[..., 0, 0] = ca * cb
-    R[..., 0, 1] = ca * sb * sg - sa * cg
-    R[..., 0, 2] = ca * sb * cg + sa * sg
-    R[..., 1, 0] = sa * cb
-    R[..., 1, 1] = sa * sb * sg + ca * cg
-    R[..., 1, 2] = sa * sb * cg - ca * sg
-    R[..., 2, 0] = -sb
-    R[..., 2, 1] = cb * sg
-    R[..., 2, 2] = cb * cg
-    return R
-
-
 def cos_sin(angle_rad) -> tuple[np.ndarray, np.ndarray]:
     """(cos, sin) of ``angle_rad`` from the tangent of the half angle t = tan(x / 2):
     cos = (1 - t^2) / (1 + t^2), sin = 2 t / (1 + t^2).
