@@ -197,18 +197,23 @@ class Sheets:
         return unique, inverse.reshape(-1, 3)
 
     @cached_property
-    def charge_map(self) -> sparse.csr_matrix:
-        """Sparse (E, 2F): line charge [T m] on each edge per unit of each unknown.
-
-        A triangle polarized ``J`` puts ``t J . nu_k`` on its edge k (``nu_k`` its
-        outward in-plane normal); the charges of a shared edge add.
-        """
+    def edge_weights(self) -> tuple[np.ndarray, np.ndarray]:
+        """(face_edge (F, 3), w (F, 3, 2)): the line charge [T m] a unit of unknown ``q`` of
+        face ``f`` puts on its edge ``face_edge[f, k]`` is ``w[f, k, q] = t J_q . nu_k``
+        (``nu_k`` the outward in-plane normal of the edge k -> k+1)."""
         _, face_edge = self.edges
         v = self.triangles_m
         d = np.roll(v, -1, axis=1) - v
         d = d / np.linalg.norm(d, axis=2, keepdims=True)
         nu = np.cross(d, self.normal[:, None, :])  # (F, 3, 3)
         w = self.thickness_m[:, None, None] * np.einsum("fki,fiq->fkq", nu, self.basis)
+        return face_edge, w
+
+    @cached_property
+    def charge_map(self) -> sparse.csr_matrix:
+        """Sparse (E, 2F): line charge [T m] on each edge per unit of each unknown
+        (:attr:`edge_weights`); the charges of a shared edge add."""
+        face_edge, w = self.edge_weights
         F = len(self.faces)
         rows = np.repeat(face_edge.reshape(-1), 2)
         cols = (2 * np.arange(F)[:, None, None] + np.arange(2)[None, None, :]).repeat(3, axis=1)

@@ -26,6 +26,7 @@ switch distance: relative error below 1e-3 at the default ratio 4 (measured
 from __future__ import annotations
 
 import magpylib as magpy
+import numba
 import numpy as np
 
 from vehiclemag.frames import MU0
@@ -121,3 +122,52 @@ def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
         if fn.any():
             out[fn] = far_tensor(d[fn], dims[fn], axes[fn])
     return out
+
+
+@numba.njit(nogil=True, cache=True)
+def _cube_dipole_kernel(points, centers, reach2, volume, out, col0, todo):  # pragma: no cover - compiled
+    c4pi = -1.0 / (4.0 * np.pi)
+    for i in range(points.shape[0]):
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        for c in range(centers.shape[0]):
+            x, y, z = px - centers[c, 0], py - centers[c, 1], pz - centers[c, 2]
+            r2 = x * x + y * y + z * z
+            k = col0 + 3 * c
+            if r2 < reach2[c]:
+                todo[i, c] = True
+                continue
+            # out = -N, N = -V (3 d d^T - r^2 I) / (4 pi r^5)
+            g = -c4pi * volume[c] / (r2 * r2 * np.sqrt(r2))
+            g3 = 3.0 * g
+            out[i, 0, k] = g * (3.0 * x * x - r2)
+            out[i, 1, k + 1] = g * (3.0 * y * y - r2)
+            out[i, 2, k + 2] = g * (3.0 * z * z - r2)
+            out[i, 0, k + 1] = out[i, 1, k] = g3 * x * y
+            out[i, 0, k + 2] = out[i, 2, k] = g3 * x * z
+            out[i, 1, k + 2] = out[i, 2, k + 1] = g3 * y * z
+
+
+def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0: int = 0) -> None:
+    """``-N`` of every (point, cell) pair, written to ``out[:, :, col0 : col0 + 3n]``
+    (out (P, 3, m) float64, C-ordered; cell ``c`` polarized along body x, y, z in its
+    columns ``col0 + 3c + (0, 1, 2)``): what :func:`interaction_tensor` gives, with the
+    far pairs of cubic cells (the dipole, nearly all pairs of a vehicle) compiled
+    (numba) and the rest -- near pairs, far pairs of non-cubic cells -- through
+    :func:`interaction_tensor`."""
+    pts = np.ascontiguousarray(points, dtype=float)
+    centers = np.ascontiguousarray(centers, dtype=float)
+    dims = np.asarray(dims, dtype=float)
+    if out.dtype != np.float64 or not out.flags.c_contiguous or out.shape[0] != len(pts):
+        raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
+    side = dims.max(axis=1)
+    cube = np.ptp(dims, axis=1) <= 1e-12 * side
+    # the kernel leaves to interaction_tensor every pair within reach: all pairs of a
+    # non-cubic cell, the near ones of a cube
+    reach2 = np.where(cube, (near_ratio * side) ** 2, np.inf)
+    todo = np.zeros((len(pts), len(centers)), dtype=bool)
+    _cube_dipole_kernel(pts, centers, reach2, np.prod(dims, axis=1), out, int(col0), todo)
+    ii, cc = np.nonzero(todo)
+    if ii.size:
+        N = interaction_tensor(pts[ii] - centers[cc], dims[cc], np.asarray(axes)[cc], near_ratio)
+        for b in range(3):
+            out[ii, :, col0 + 3 * cc + b] = -N[:, :, b]

@@ -25,6 +25,7 @@ The field of a straight segment ``A -> B`` with uniform line charge ``lambda`` a
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 
@@ -62,3 +63,57 @@ def edge_field(points, edge_a, edge_b):
     for j in range(3):
         out[:, j, :] = (p[:, j : j + 1] - a[:, j]) * coef + w * u[:, j]
     return out
+
+
+@numba.njit(nogil=True, cache=True, error_model="numpy")
+def _dof_field_kernel(points, edge_a, edge_u, edge_len, face_edge, weight, out, col0):  # pragma: no cover - compiled
+    k4pi = 1.0 / (4.0 * np.pi)
+    n_edges = edge_a.shape[0]
+    h = np.empty((n_edges, 3))
+    for i in range(points.shape[0]):
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        for e in range(n_edges):
+            ux, uy, uz, L = edge_u[e, 0], edge_u[e, 1], edge_u[e, 2], edge_len[e]
+            dx, dy, dz = px - edge_a[e, 0], py - edge_a[e, 1], pz - edge_a[e, 2]
+            s1 = dx * ux + dy * uy + dz * uz
+            s2 = s1 - L
+            rx, ry, rz = dx - s1 * ux, dy - s1 * uy, dz - s1 * uz  # rho, from the line to p
+            rho2 = rx * rx + ry * ry + rz * rz
+            r1 = np.sqrt(dx * dx + dy * dy + dz * dz)
+            ex, ey, ez = dx - L * ux, dy - L * uy, dz - L * uz  # p - b
+            r2 = np.sqrt(ex * ex + ey * ey + ez * ez)
+            if s1 * s2 > 0.0:  # beyond an end: the cancellation-free form
+                coef = L * (s1 + s2) / ((s1 * r2 + s2 * r1) * r1 * r2)
+            else:
+                coef = (s1 / r1 - s2 / r2) / rho2
+            ucoef = 1.0 / r2 - 1.0 / r1
+            h[e, 0] = k4pi * (rx * coef + ux * ucoef)
+            h[e, 1] = k4pi * (ry * coef + uy * ucoef)
+            h[e, 2] = k4pi * (rz * coef + uz * ucoef)
+        for f in range(face_edge.shape[0]):
+            e0, e1, e2 = face_edge[f, 0], face_edge[f, 1], face_edge[f, 2]
+            for q in range(2):
+                w0, w1, w2 = weight[f, 0, q], weight[f, 1, q], weight[f, 2, q]
+                c = col0 + 2 * f + q
+                for j in range(3):
+                    out[i, j, c] = w0 * h[e0, j] + w1 * h[e1, j] + w2 * h[e2, j]
+
+
+def dof_field_matrix(points, vertices, edges, face_edge, weight, out, col0: int = 0) -> None:
+    """``mu0 H`` at points (P, 3) per unit of each sheet unknown, written to
+    ``out[:, :, col0 : col0 + 2F]`` (out (P, 3, n) float64, C-ordered).
+
+    The formula of the module docstring compiled (numba), pair by pair, with the edge
+    charges of each triangle summed in place (``face_edge``, ``weight`` from
+    :attr:`vehiclemag.field.discretize.Sheets.edge_weights`): the same as
+    ``charge_map.T`` applied to :func:`edge_field`, which ``tests/test_kernel.py``
+    checks it against, without the (P, 3, E) intermediate."""
+    pts = np.ascontiguousarray(points, dtype=float)
+    a = np.ascontiguousarray(vertices[edges[:, 0]], dtype=float)
+    d = vertices[edges[:, 1]] - a
+    L = np.sqrt(np.einsum("ij,ij->i", d, d))
+    u = np.ascontiguousarray(d / L[:, None])
+    if out.dtype != np.float64 or not out.flags.c_contiguous or out.shape[0] != len(pts):
+        raise ValueError("out must be a C-ordered float64 (P, 3, n) array")
+    _dof_field_kernel(pts, a, u, L, np.ascontiguousarray(face_edge, dtype=np.int64),
+                      np.ascontiguousarray(weight, dtype=float), out, int(col0))

@@ -35,8 +35,8 @@ import scipy.linalg
 
 from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Discretization, Model, discretize
-from vehiclemag.field.kernel import interaction_tensor
-from vehiclemag.field.sheet import edge_field
+from vehiclemag.field.kernel import cell_field_matrix
+from vehiclemag.field.sheet import dof_field_matrix
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle import Vehicle
 
@@ -57,20 +57,13 @@ def field_matrix(points_m, model: Model, near_ratio: float) -> np.ndarray:
     along body x, y, z).
     """
     pts = np.atleast_2d(np.asarray(points_m, dtype=float))
-    P = len(pts)
     sh, ce = model.sheets, model.cells
-    out = np.empty((P, 3, model.n_dof))
+    out = np.empty((len(pts), 3, model.n_dof))
     if len(sh):
-        edges, _ = sh.edges
-        H = edge_field(pts, sh.vertices_m[edges[:, 0]], sh.vertices_m[edges[:, 1]])  # (P, 3, E)
-        out[:, :, : 2 * len(sh)] = (sh.charge_map.T @ H.reshape(3 * P, -1).T).T.reshape(P, 3, -1)
+        face_edge, weight = sh.edge_weights
+        dof_field_matrix(pts, sh.vertices_m, sh.edges[0], face_edge, weight, out, 0)
     if len(ce):
-        n = len(ce)
-        d = (pts[:, None, :] - ce.center_m[None, :, :]).reshape(-1, 3)
-        dims = np.broadcast_to(ce.dims_m[None], (P, n, 3)).reshape(-1, 3)
-        axes = np.broadcast_to(ce.axes[None], (P, n, 3, 3)).reshape(-1, 3, 3)
-        N = interaction_tensor(d, dims, axes, near_ratio).reshape(P, n, 3, 3)
-        out[:, :, 2 * len(sh):] = -N.transpose(0, 2, 1, 3).reshape(P, 3, 3 * n)
+        cell_field_matrix(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio, out, 2 * len(sh))
     return out
 
 
