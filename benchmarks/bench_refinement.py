@@ -1,16 +1,22 @@
 """Mesh-refinement study of the magnetostatics (issue 2), printed as one JSON object.
 
-For a preset, solves the vehicle at the default discretization, without contact
-refinement, and at finer ones: shell triangles within 0.8 m of any mount split to
-edges <= 0.15 m (the presets are built at 0.2-0.4 m; a uniform halving of every
-edge gives ~40,000 unknowns, beyond a dense solver here: OpenBLAS crashed in the LU
-at that size), and solid pitch /1.5, and the graded split near magnets 0.7x finer. It reports W and b at every
-named mount for each, and the change from the default to each finer level:
-max |dW_ij| (W is dimensionless, ~identity), |db| [uT] and |db| / |b| per mount.
-Targets (issue 2): <= 1 % in W entries and <= 3 % in |b| from the default to the
-next finer level.
+For a preset, solves the vehicle at the default discretization, at a coarser one
+(no contact refinement) and at finer ones, each making one length of the default
+finer by about 2/3 (the study's "next finer" levels):
 
-Run: python benchmarks/bench_refinement.py [--preset hatchback]  (a few minutes)
+* ``fine_shell``: every shell triangle's longest edge 0.30 -> 0.20 m;
+* ``fine_mounts``: the grading near the mounts 0.7x finer (grade and its floor);
+* ``fine_magnets``: the graded split near magnets 0.7x finer;
+* ``fine_solid``: solid pitch / 1.5;
+* ``fine_near_mounts``: sheets within 0.8 m of any mount split to <= 0.15 m.
+
+It reports W and b at every named mount for each, and the change from the default to
+each finer level: max |dW_ij| (W is dimensionless, ~identity), |db| [uT] and
+|db| / |b| per mount. Targets (issue 2): <= 1 % in W and <= 3 % in |b| from the
+default to the next finer level.
+
+Run: python benchmarks/bench_refinement.py [--preset hatchback]  (~6 min on 2 cores;
+the finer levels have 17,000-25,000 unknowns, solved like the default)
 """
 
 from __future__ import annotations
@@ -39,9 +45,12 @@ def main() -> None:
     levels = {
         "no_contact": replace(base, contact_levels=0),
         "default": base,
-        "fine_mounts": replace(base, focus_points_m=focus, focus_radius_m=0.8, focus_edge_m=0.15),
+        "fine_shell": replace(base, shell_edge_m=base.shell_edge_m * 2 / 3),
+        "fine_mounts": replace(base, mount_grade=base.mount_grade * 0.7,
+                               mount_min_edge_m=base.mount_min_edge_m * 0.7),
         "fine_magnets": replace(base, contact_grade=base.contact_grade * 0.7),
         "fine_solid": replace(base, solid_pitch_m=base.solid_pitch_m / 1.5),
+        "fine_near_mounts": replace(base, focus_points_m=focus, focus_radius_m=0.8, focus_edge_m=0.15),
     }
     out = {"preset": veh.name, "mounts": mounts, "levels": {}}
     resp = {}

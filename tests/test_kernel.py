@@ -138,3 +138,35 @@ def test_compiled_cell_kernel_matches_interaction_tensor(sheet_model):
     ref = -N.reshape(len(pts), n, 3, 3).transpose(0, 2, 1, 3).reshape(len(pts), 3, 3 * n)
     assert np.all(np.isnan(out[:, :, :2]))
     assert np.abs(out[:, :, 2:] - ref).max() <= 1e-12 * np.abs(ref).max()
+
+
+def test_matrix_free_field_and_operator_match_the_assembled_matrix(sheet_model):
+    """``polarization_field`` (charges and polarizations summed by the compiled kernels)
+    against ``field_matrix @ x``, and ``apply_operator`` against the assembled operator,
+    for random polarizations: the same sums in another order, 1e-12 relative."""
+    from vehiclemag.field.solver import apply_operator, assemble_operator, field_matrix, polarization_field
+
+    rng = np.random.default_rng(7)
+    x = rng.normal(size=(sheet_model.n_dof, 3))
+    pts = rng.normal([0.0, 0.0, 0.3], 0.5, (25, 3))
+    ref = field_matrix(pts, sheet_model, 4.0) @ x
+    got = polarization_field(pts, sheet_model, 4.0, x)
+    assert np.abs(got - ref).max() <= 1e-12 * np.abs(ref).max()
+    A = assemble_operator(sheet_model, 4.0)
+    Ax = apply_operator(sheet_model, 4.0, x)
+    assert np.abs(Ax - A @ x).max() <= 1e-12 * np.abs(A @ x).max()
+
+
+def test_mixed_precision_solve_and_its_float64_fallback(sheet_model, monkeypatch):
+    """The refined float32 solve meets float64 LAPACK to 1e-10 relative; with no
+    refinement steps allowed it falls back to the float64 LU, to the same answer."""
+    from vehiclemag.field import solver
+
+    rng = np.random.default_rng(8)
+    rhs = rng.normal(size=(sheet_model.n_dof, 2))
+    ref = np.linalg.solve(solver.assemble_operator(sheet_model, 4.0), rhs)
+    x = solver.solve_operator(sheet_model, 4.0, rhs)
+    assert np.abs(x - ref).max() <= 1e-10 * np.abs(ref).max()
+    monkeypatch.setattr(solver, "REFINE_MAX_ITER", 0)
+    x64 = solver.solve_operator(sheet_model, 4.0, rhs)
+    assert np.abs(x64 - ref).max() <= 1e-10 * np.abs(ref).max()

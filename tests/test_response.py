@@ -105,3 +105,25 @@ def test_cache_hit_corrupt_and_stale(small_vehicle, tmp_path, monkeypatch):
     meta = {"key": key, "checksum": "0" * 64, "header": header, "format": cache.FORMAT_VERSION}
     np.savez(target, __meta__=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8), **arrays)
     assert cache.load("solution", key) is None
+
+
+def test_field_body_T_is_the_affine_map_for_many_samples():
+    """Equation (1) evaluated by the compiled kernel against W b + h + sum_k c_k I_k."""
+    from vehiclemag.field.response import MountResponse
+
+    rng = np.random.default_rng(3)
+    resp = MountResponse("s", np.zeros((2, 3)), np.eye(3)[None] + 0.1 * rng.normal(size=(2, 3, 3)),
+                         rng.normal(size=(2, 3)) * 1e-5, rng.normal(size=(2, 3, 3)) * 1e-7,
+                         ("a", "b", "c"), 0, Discretization())
+    b = rng.normal(size=(50, 3)) * 4e-5
+    cur = rng.normal(size=(50, 3)) * 10
+    ref = b @ resp.soft_iron[1].T + resp.hard_iron_T[1] + cur @ resp.circuits_T_per_A[1]
+    tol = 1e-14 * np.abs(ref).max()  # float64 round-off, sums in another order
+    assert np.abs(resp.field_body_T(b, cur, point=1) - ref).max() <= tol
+    assert np.abs(resp.field_body_T(b) - (b @ resp.soft_iron[0].T + resp.hard_iron_T[0])).max() <= tol
+    assert resp.field_body_T(b[0]).shape == (3,)
+    assert resp.field_body_T(b[0], cur).shape == (50, 3)
+    with pytest.raises(InputError, match="3 circuits"):
+        resp.field_body_T(b, cur[:, :2])
+    with pytest.raises(InputError, match="b_earth_body_T"):
+        resp.field_body_T(b[:, :2])

@@ -25,6 +25,8 @@ switch distance: relative error below 1e-3 at the default ratio 4 (measured
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import magpylib as magpy
 import numba
 import numpy as np
@@ -124,20 +126,19 @@ def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
     return out
 
 
-@numba.njit(nogil=True, cache=True)
-def _cube_dipole_kernel(points, centers, reach2, volume, out, col0, todo):  # pragma: no cover - compiled
-    c4pi = -1.0 / (4.0 * np.pi)
+@numba.njit(nogil=True, cache=True, error_model="numpy")
+def _cube_dipole_kernel(points, cx, cy, cz, volume, near, out, col0):  # pragma: no cover - compiled
+    c4pi = 1.0 / (4.0 * np.pi)
     for i in range(points.shape[0]):
         px, py, pz = points[i, 0], points[i, 1], points[i, 2]
-        for c in range(centers.shape[0]):
-            x, y, z = px - centers[c, 0], py - centers[c, 1], pz - centers[c, 2]
+        for c in range(cx.shape[0]):
+            if near[i, c]:
+                continue
+            x, y, z = px - cx[c], py - cy[c], pz - cz[c]
             r2 = x * x + y * y + z * z
             k = col0 + 3 * c
-            if r2 < reach2[c]:
-                todo[i, c] = True
-                continue
             # out = -N, N = -V (3 d d^T - r^2 I) / (4 pi r^5)
-            g = -c4pi * volume[c] / (r2 * r2 * np.sqrt(r2))
+            g = c4pi * volume[c] / (r2 * r2 * np.sqrt(r2))
             g3 = 3.0 * g
             out[i, 0, k] = g * (3.0 * x * x - r2)
             out[i, 1, k + 1] = g * (3.0 * y * y - r2)
@@ -147,27 +148,105 @@ def _cube_dipole_kernel(points, centers, reach2, volume, out, col0, todo):  # pr
             out[i, 1, k + 2] = out[i, 2, k + 1] = g3 * y * z
 
 
-def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0: int = 0) -> None:
+@numba.njit(nogil=True, cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
+def _cube_dipole_apply_kernel(points, cx, cy, cz, volume, near, pol_t, out):  # pragma: no cover - compiled
+    # pol_t (k, 3, n): polarization patterns, cells contiguous; sums over cells in any
+    # order (reassoc, FMA; no approximate arithmetic), so the loops vectorize
+    c4pi = 1.0 / (4.0 * np.pi)
+    n = cx.shape[0]
+    x, y, z = np.empty(n), np.empty(n), np.empty(n)
+    r2, g = np.empty(n), np.empty(n)
+    for i in range(points.shape[0]):
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        for c in range(n):
+            x[c], y[c], z[c] = px - cx[c], py - cy[c], pz - cz[c]
+            rr = x[c] * x[c] + y[c] * y[c] + z[c] * z[c]
+            r2[c] = rr
+            # -N J = V (3 d (d.J) - r^2 J) / (4 pi r^5); near pairs are added elsewhere
+            g[c] = 0.0 if near[i, c] else c4pi * volume[c] / (rr * rr * np.sqrt(rr))
+        for k in range(pol_t.shape[0]):
+            jx, jy, jz = pol_t[k, 0], pol_t[k, 1], pol_t[k, 2]
+            sx = sy = sz = 0.0
+            for c in range(n):
+                dj = 3.0 * (x[c] * jx[c] + y[c] * jy[c] + z[c] * jz[c])
+                sx += g[c] * (dj * x[c] - r2[c] * jx[c])
+                sy += g[c] * (dj * y[c] - r2[c] * jy[c])
+                sz += g[c] * (dj * z[c] - r2[c] * jz[c])
+            out[i, 0, k] += sx
+            out[i, 1, k] += sy
+            out[i, 2, k] += sz
+
+
+@dataclass(frozen=True)
+class NearPairs:
+    """The (point, cell) pairs the compiled dipole kernels leave out, and their tensors.
+
+    ``mask`` (P, n) bool: the pair is within ``near_ratio`` cell sizes of a cubic cell
+    (exact cuboid form), or belongs to a non-cubic cell (exact or second-order form),
+    :func:`interaction_tensor` either way; ``point``, ``cell`` (m,) its pairs in
+    row-major order and ``minus_N`` (m, 3, 3) their ``-N``. Computed once for a point
+    set (the collocation points of a solve serve the assembly and every residual)."""
+
+    mask: np.ndarray
+    point: np.ndarray
+    cell: np.ndarray
+    minus_N: np.ndarray
+
+    def block(self, sl: slice) -> NearPairs:
+        """The pairs of points ``sl`` (a contiguous range), point indices from its start."""
+        lo, hi = np.searchsorted(self.point, [sl.start, sl.stop])
+        return NearPairs(self.mask[sl], self.point[lo:hi] - sl.start, self.cell[lo:hi], self.minus_N[lo:hi])
+
+
+def near_pairs(points, centers, dims, axes, near_ratio: float) -> NearPairs:
+    """:class:`NearPairs` of points (P, 3) and cells (see :func:`interaction_tensor`)."""
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    centers, dims = np.asarray(centers, dtype=float), np.asarray(dims, dtype=float)
+    side = dims.max(axis=1)
+    cube = np.ptp(dims, axis=1) <= 1e-12 * side
+    mask = np.empty((len(pts), len(centers)), dtype=bool)
+    step = max(1, 2_000_000 // max(len(centers), 1))
+    for s in range(0, len(pts), step):
+        d = pts[s : s + step, None, :] - centers[None]
+        mask[s : s + step] = (np.sqrt(np.einsum("pci,pci->pc", d, d)) < near_ratio * side) | ~cube
+    ii, cc = np.nonzero(mask)
+    N = interaction_tensor(pts[ii] - centers[cc], dims[cc], np.asarray(axes)[cc], near_ratio)
+    return NearPairs(mask, ii, cc, -N)
+
+
+def _columns(points, centers, out):
+    pts = np.ascontiguousarray(np.atleast_2d(points), dtype=float)
+    if out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 3 or out.shape[0] != len(pts):
+        raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
+    c = np.asarray(centers, dtype=float)
+    return pts, tuple(np.ascontiguousarray(c[:, j]) for j in range(3))
+
+
+def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0: int = 0,
+                      near: NearPairs | None = None) -> None:
     """``-N`` of every (point, cell) pair, written to ``out[:, :, col0 : col0 + 3n]``
     (out (P, 3, m) float64, C-ordered; cell ``c`` polarized along body x, y, z in its
     columns ``col0 + 3c + (0, 1, 2)``): what :func:`interaction_tensor` gives, with the
     far pairs of cubic cells (the dipole, nearly all pairs of a vehicle) compiled
-    (numba) and the rest -- near pairs, far pairs of non-cubic cells -- through
-    :func:`interaction_tensor`."""
-    pts = np.ascontiguousarray(points, dtype=float)
-    centers = np.ascontiguousarray(centers, dtype=float)
-    dims = np.asarray(dims, dtype=float)
-    if out.dtype != np.float64 or not out.flags.c_contiguous or out.shape[0] != len(pts):
-        raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
-    side = dims.max(axis=1)
-    cube = np.ptp(dims, axis=1) <= 1e-12 * side
-    # the kernel leaves to interaction_tensor every pair within reach: all pairs of a
-    # non-cubic cell, the near ones of a cube
-    reach2 = np.where(cube, (near_ratio * side) ** 2, np.inf)
-    todo = np.zeros((len(pts), len(centers)), dtype=bool)
-    _cube_dipole_kernel(pts, centers, reach2, np.prod(dims, axis=1), out, int(col0), todo)
-    ii, cc = np.nonzero(todo)
-    if ii.size:
-        N = interaction_tensor(pts[ii] - centers[cc], dims[cc], np.asarray(axes)[cc], near_ratio)
-        for b in range(3):
-            out[ii, :, col0 + 3 * cc + b] = -N[:, :, b]
+    (numba) and the :class:`NearPairs` (given, or found here) from their tensors."""
+    pts, cxyz = _columns(points, centers, out)
+    near = near_pairs(pts, centers, dims, axes, near_ratio) if near is None else near
+    _cube_dipole_kernel(pts, *cxyz, np.prod(dims, axis=1), near.mask, out, int(col0))
+    for b in range(3):
+        out[near.point, :, col0 + 3 * near.cell + b] = near.minus_N[:, :, b]
+
+
+def cell_field(points, centers, dims, axes, near_ratio: float, polarization_T, out,
+               near: NearPairs | None = None) -> None:
+    """Add to ``out`` (P, 3, k) the field ``-N J`` at points (P, 3) of the cells polarized
+    ``polarization_T`` (n, 3, k) [T, body frame]: k polarization patterns at once, split
+    between the compiled dipole and the :class:`NearPairs` as :func:`cell_field_matrix`."""
+    pts, cxyz = _columns(points, centers, out)
+    pol = np.asarray(polarization_T, dtype=float)
+    if pol.shape != (len(cxyz[0]), 3, out.shape[2]):
+        raise ValueError(f"polarization_T must be (n, 3, k) = ({len(cxyz[0])}, 3, {out.shape[2]}), got {pol.shape}")
+    near = near_pairs(pts, centers, dims, axes, near_ratio) if near is None else near
+    _cube_dipole_apply_kernel(pts, *cxyz, np.prod(dims, axis=1), near.mask,
+                              np.ascontiguousarray(pol.transpose(2, 1, 0)), out)
+    if len(near.point):
+        np.add.at(out, near.point, np.einsum("mij,mjk->mik", near.minus_N, pol[near.cell]))

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import trimesh
 
@@ -60,18 +61,43 @@ class MountResponse:
         Returns (N, 3) [T] (or (3,) for a single sample).
         """
         b = np.asarray(b_earth_body_T, dtype=float)
-        # einsum rather than ``@``: a (N, 3) x (3, 3) product through BLAS spawns threads
-        # that, on a shared 2-core machine, made it 20x slower (measured)
-        out = np.einsum("...j,ij->...i", b, self.soft_iron[point]) + self.hard_iron_T[point]
-        if currents_A is not None:
+        if b.shape[-1:] != (3,):
+            raise InputError(f"b_earth_body_T must be (N, 3) or (3,) [T], got shape {b.shape}")
+        K = len(self.circuit_names)
+        if currents_A is None:
+            cur = np.zeros(b.shape[:-1] + (0,))
+            C = np.zeros((0, 3))
+        else:
             cur = np.asarray(currents_A, dtype=float)
-            if cur.shape[-1] != len(self.circuit_names):
+            if cur.shape[-1] != K:
                 raise InputError(
                     f"currents_A has {cur.shape[-1]} columns; the vehicle has "
-                    f"{len(self.circuit_names)} circuits {list(self.circuit_names)}"
+                    f"{K} circuits {list(self.circuit_names)}"
                 )
-            out = out + np.einsum("...k,ki->...i", cur, self.circuits_T_per_A[point])
-        return out
+            C = self.circuits_T_per_A[point]
+        shape = np.broadcast_shapes(b.shape[:-1], cur.shape[:-1])
+        n = int(np.prod(shape))
+        b2 = np.ascontiguousarray(np.broadcast_to(b, shape + (3,)).reshape(n, 3))
+        c2 = np.ascontiguousarray(np.broadcast_to(cur, shape + (cur.shape[-1],)).reshape(n, cur.shape[-1]))
+        out = np.empty_like(b2)
+        # compiled: numpy's (N, 3) x (3, 3) products went through BLAS, whose threads on
+        # a shared 2-core machine made them up to 20x slower (measured), and einsum
+        # made a pass over memory per term
+        _affine_kernel(b2, np.ascontiguousarray(self.soft_iron[point], dtype=float),
+                       np.ascontiguousarray(self.hard_iron_T[point], dtype=float), c2,
+                       np.ascontiguousarray(C, dtype=float), out)
+        return out.reshape(shape + (3,))
+
+
+@numba.njit(nogil=True, cache=True)
+def _affine_kernel(b, W, h, cur, C, out):  # pragma: no cover - compiled
+    for i in range(b.shape[0]):
+        b0, b1, b2 = b[i, 0], b[i, 1], b[i, 2]
+        for r in range(3):
+            v = h[r] + W[r, 0] * b0 + W[r, 1] * b1 + W[r, 2] * b2
+            for k in range(cur.shape[1]):
+                v += cur[i, k] * C[k, r]
+            out[i, r] = v
 
 
 def inside_part(vehicle: Vehicle, points_body_m, clearance_m: float = 1e-3) -> np.ndarray:

@@ -65,38 +65,97 @@ def edge_field(points, edge_a, edge_b):
     return out
 
 
-@numba.njit(nogil=True, cache=True, error_model="numpy")
-def _dof_field_kernel(points, edge_a, edge_u, edge_len, face_edge, weight, out, col0):  # pragma: no cover - compiled
+#: numba fast-math flags of the pair kernels: reassociation and fused multiply-add only
+#: (sums may be vectorized in another order); no approximate division or sqrt, and
+#: inf/NaN keep their meaning
+_FASTMATH = {"reassoc", "contract"}
+
+
+@numba.njit(nogil=True, cache=True, error_model="numpy", fastmath=_FASTMATH)
+def _edge_row(px, py, pz, ax, ay, az, ux, uy, uz, L, hx, hy, hz):  # pragma: no cover - compiled
+    """``4 pi`` times the field at p of a unit line charge on every edge a -> a + L u,
+    into hx, hy, hz (E,): a loop over edges without branches, which LLVM vectorizes."""
+    for e in range(ax.shape[0]):
+        dx, dy, dz = px - ax[e], py - ay[e], pz - az[e]
+        s1 = dx * ux[e] + dy * uy[e] + dz * uz[e]
+        s2 = s1 - L[e]
+        rx, ry, rz = dx - s1 * ux[e], dy - s1 * uy[e], dz - s1 * uz[e]  # rho, from the line to p
+        rho2 = rx * rx + ry * ry + rz * rz
+        r1 = np.sqrt(dx * dx + dy * dy + dz * dz)
+        ex, ey, ez = dx - L[e] * ux[e], dy - L[e] * uy[e], dz - L[e] * uz[e]  # p - b
+        r2 = np.sqrt(ex * ex + ey * ey + ez * ez)
+        i1, i2 = 1.0 / r1, 1.0 / r2
+        # beyond an end (s1 s2 > 0) the cancellation-free form, else the direct one
+        beyond = L[e] * (s1 + s2) * i1 * i2 / (s1 * r2 + s2 * r1)
+        beside = (s1 * i1 - s2 * i2) / rho2
+        coef = beyond if s1 * s2 > 0.0 else beside
+        ucoef = i2 - i1
+        hx[e] = rx * coef + ux[e] * ucoef
+        hy[e] = ry * coef + uy[e] * ucoef
+        hz[e] = rz * coef + uz[e] * ucoef
+
+
+@numba.njit(nogil=True, cache=True, error_model="numpy", fastmath=_FASTMATH)
+def _dof_field_kernel(points, ax, ay, az, ux, uy, uz, L, face_edge, weight, out, col0):  # pragma: no cover - compiled
     k4pi = 1.0 / (4.0 * np.pi)
-    n_edges = edge_a.shape[0]
-    h = np.empty((n_edges, 3))
+    n_edges = ax.shape[0]
+    hx, hy, hz = np.empty(n_edges), np.empty(n_edges), np.empty(n_edges)
     for i in range(points.shape[0]):
-        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
-        for e in range(n_edges):
-            ux, uy, uz, L = edge_u[e, 0], edge_u[e, 1], edge_u[e, 2], edge_len[e]
-            dx, dy, dz = px - edge_a[e, 0], py - edge_a[e, 1], pz - edge_a[e, 2]
-            s1 = dx * ux + dy * uy + dz * uz
-            s2 = s1 - L
-            rx, ry, rz = dx - s1 * ux, dy - s1 * uy, dz - s1 * uz  # rho, from the line to p
-            rho2 = rx * rx + ry * ry + rz * rz
-            r1 = np.sqrt(dx * dx + dy * dy + dz * dz)
-            ex, ey, ez = dx - L * ux, dy - L * uy, dz - L * uz  # p - b
-            r2 = np.sqrt(ex * ex + ey * ey + ez * ez)
-            if s1 * s2 > 0.0:  # beyond an end: the cancellation-free form
-                coef = L * (s1 + s2) / ((s1 * r2 + s2 * r1) * r1 * r2)
-            else:
-                coef = (s1 / r1 - s2 / r2) / rho2
-            ucoef = 1.0 / r2 - 1.0 / r1
-            h[e, 0] = k4pi * (rx * coef + ux * ucoef)
-            h[e, 1] = k4pi * (ry * coef + uy * ucoef)
-            h[e, 2] = k4pi * (rz * coef + uz * ucoef)
+        _edge_row(points[i, 0], points[i, 1], points[i, 2], ax, ay, az, ux, uy, uz, L, hx, hy, hz)
         for f in range(face_edge.shape[0]):
             e0, e1, e2 = face_edge[f, 0], face_edge[f, 1], face_edge[f, 2]
             for q in range(2):
-                w0, w1, w2 = weight[f, 0, q], weight[f, 1, q], weight[f, 2, q]
+                w0, w1, w2 = k4pi * weight[f, 0, q], k4pi * weight[f, 1, q], k4pi * weight[f, 2, q]
                 c = col0 + 2 * f + q
-                for j in range(3):
-                    out[i, j, c] = w0 * h[e0, j] + w1 * h[e1, j] + w2 * h[e2, j]
+                out[i, 0, c] = w0 * hx[e0] + w1 * hx[e1] + w2 * hx[e2]
+                out[i, 1, c] = w0 * hy[e0] + w1 * hy[e1] + w2 * hy[e2]
+                out[i, 2, c] = w0 * hz[e0] + w1 * hz[e1] + w2 * hz[e2]
+
+
+@numba.njit(nogil=True, cache=True, error_model="numpy", fastmath=_FASTMATH)
+def _charge_field_kernel(points, ax, ay, az, ux, uy, uz, L, charge_t, out):  # pragma: no cover - compiled
+    k4pi = 1.0 / (4.0 * np.pi)
+    n_edges = ax.shape[0]
+    hx, hy, hz = np.empty(n_edges), np.empty(n_edges), np.empty(n_edges)
+    for i in range(points.shape[0]):
+        _edge_row(points[i, 0], points[i, 1], points[i, 2], ax, ay, az, ux, uy, uz, L, hx, hy, hz)
+        for c in range(charge_t.shape[0]):
+            q = charge_t[c]
+            sx = sy = sz = 0.0
+            for e in range(n_edges):
+                sx += hx[e] * q[e]
+                sy += hy[e] * q[e]
+                sz += hz[e] * q[e]
+            out[i, 0, c] += k4pi * sx
+            out[i, 1, c] += k4pi * sy
+            out[i, 2, c] += k4pi * sz
+
+
+def _edge_geometry(vertices, edges):
+    """Edge start points and unit directions as separate contiguous coordinates, and lengths."""
+    a = np.asarray(vertices[edges[:, 0]], dtype=float)
+    d = vertices[edges[:, 1]] - a
+    L = np.sqrt(np.einsum("ij,ij->i", d, d))
+    u = d / L[:, None]
+    return (*(np.ascontiguousarray(a[:, j]) for j in range(3)),
+            *(np.ascontiguousarray(u[:, j]) for j in range(3)), L)
+
+
+def _check_out(out, n_points):
+    if out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 3 or out.shape[0] != n_points:
+        raise ValueError("out must be a C-ordered float64 (P, 3, n) array")
+
+
+def charge_field(points, vertices, edges, charge, out) -> None:
+    """Add to ``out`` (P, 3, k) the field at points (P, 3) of line charges ``charge``
+    (E, k) [T m] on the edges (E, 2) of ``vertices``: k charge patterns at once, each a
+    column (compiled, the formula of the module docstring)."""
+    pts = np.ascontiguousarray(points, dtype=float)
+    _check_out(out, len(pts))
+    q = np.ascontiguousarray(charge, dtype=float)
+    if q.shape != (len(edges), out.shape[2]):
+        raise ValueError(f"charge must be (E, k) = ({len(edges)}, {out.shape[2]}), got {q.shape}")
+    _charge_field_kernel(pts, *_edge_geometry(vertices, edges), np.ascontiguousarray(q.T), out)
 
 
 def dof_field_matrix(points, vertices, edges, face_edge, weight, out, col0: int = 0) -> None:
@@ -109,11 +168,6 @@ def dof_field_matrix(points, vertices, edges, face_edge, weight, out, col0: int 
     ``charge_map.T`` applied to :func:`edge_field`, which ``tests/test_kernel.py``
     checks it against, without the (P, 3, E) intermediate."""
     pts = np.ascontiguousarray(points, dtype=float)
-    a = np.ascontiguousarray(vertices[edges[:, 0]], dtype=float)
-    d = vertices[edges[:, 1]] - a
-    L = np.sqrt(np.einsum("ij,ij->i", d, d))
-    u = np.ascontiguousarray(d / L[:, None])
-    if out.dtype != np.float64 or not out.flags.c_contiguous or out.shape[0] != len(pts):
-        raise ValueError("out must be a C-ordered float64 (P, 3, n) array")
-    _dof_field_kernel(pts, a, u, L, np.ascontiguousarray(face_edge, dtype=np.int64),
+    _check_out(out, len(pts))
+    _dof_field_kernel(pts, *_edge_geometry(vertices, edges), np.ascontiguousarray(face_edge, dtype=np.int64),
                       np.ascontiguousarray(weight, dtype=float), out, int(col0))

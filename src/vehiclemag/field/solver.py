@@ -35,8 +35,8 @@ import scipy.linalg
 
 from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Discretization, Model, discretize
-from vehiclemag.field.kernel import cell_field_matrix
-from vehiclemag.field.sheet import dof_field_matrix
+from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, near_pairs
+from vehiclemag.field.sheet import charge_field, dof_field_matrix
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle import Vehicle
 
@@ -50,11 +50,12 @@ def _chunks(n_obs: int, n_src: int):
         yield slice(start, min(n_obs, start + step))
 
 
-def field_matrix(points_m, model: Model, near_ratio: float) -> np.ndarray:
+def field_matrix(points_m, model: Model, near_ratio: float, near: NearPairs | None = None) -> np.ndarray:
     """``mu0 H`` at points (P, 3) per unit of each unknown: (P, 3, n_dof) [T per T].
 
     Columns: sheet triangles first (2 each, along their basis), then cells (3 each,
-    along body x, y, z).
+    along body x, y, z). ``near``: the points' :class:`NearPairs` with the cells, if
+    already known.
     """
     pts = np.atleast_2d(np.asarray(points_m, dtype=float))
     sh, ce = model.sheets, model.cells
@@ -63,7 +64,24 @@ def field_matrix(points_m, model: Model, near_ratio: float) -> np.ndarray:
         face_edge, weight = sh.edge_weights
         dof_field_matrix(pts, sh.vertices_m, sh.edges[0], face_edge, weight, out, 0)
     if len(ce):
-        cell_field_matrix(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio, out, 2 * len(sh))
+        cell_field_matrix(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio, out, 2 * len(sh), near)
+    return out
+
+
+def polarization_field(points_m, model: Model, near_ratio: float, x, near: NearPairs | None = None) -> np.ndarray:
+    """``mu0 H`` at points (P, 3) of the polarizations ``x`` (n_dof, k), k patterns at
+    once: (P, 3, k) [T]. The same as ``field_matrix(points) @ x`` without the (P, 3, n_dof)
+    matrix: the sheets' unknowns become edge line charges (``charge_map @ x``), the cells'
+    their polarization vectors, and the compiled kernels sum their fields pair by pair."""
+    pts = np.atleast_2d(np.asarray(points_m, dtype=float))
+    x = np.asarray(x, dtype=float)
+    sh, ce = model.sheets, model.cells
+    out = np.zeros((len(pts), 3, x.shape[1]))
+    if len(sh):
+        charge_field(pts, sh.vertices_m, sh.edges[0], sh.charge_map @ x[: 2 * len(sh)], out)
+    if len(ce):
+        pol = x[2 * len(sh):].reshape(len(ce), 3, -1)
+        cell_field(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, out, near)
     return out
 
 
@@ -96,19 +114,34 @@ def _element_of_dof(model: Model) -> np.ndarray:
     return np.concatenate([np.repeat(np.arange(F), 2), F + np.repeat(np.arange(C), 3)])
 
 
-def assemble_operator(model: Model, near_ratio: float) -> np.ndarray:
-    """The dense operator ``I - X F`` of equation (1), (n_dof, n_dof)."""
+def _collocation_near_pairs(model: Model, near_ratio: float) -> NearPairs | None:
+    if not len(model.cells):
+        return None
     pts, _ = collocation(model)
+    ce = model.cells
+    return near_pairs(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio)
+
+
+def _block(near: NearPairs | None, sl: slice) -> NearPairs | None:
+    return None if near is None else near.block(sl)
+
+
+def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: NearPairs | None = None) -> np.ndarray:
+    """The dense operator ``I - X F`` of equation (1), (n_dof, n_dof), C-ordered, in
+    ``dtype`` (computed in float64, rounded as each block is stored). ``near``: the
+    collocation points' :class:`NearPairs`, if already known."""
+    pts, _ = collocation(model)
+    near = _collocation_near_pairs(model, near_ratio) if near is None else near
     X = _response_rows(model)  # (n_dof, 3)
     elem = _element_of_dof(model)
     n = model.n_dof
-    A = np.empty((n, n))
+    A = np.empty((n, n), dtype=dtype)
     # rows of element e are the dofs whose element is e; chunk over elements
     starts = np.searchsorted(elem, np.arange(len(pts)))
     bounds = np.append(starts, n)
 
     def fill(sl):
-        Fm = field_matrix(pts[sl], model, near_ratio)  # (m, 3, n)
+        Fm = field_matrix(pts[sl], model, near_ratio, _block(near, sl))  # (m, 3, n)
         r0, r1 = bounds[sl.start], bounds[sl.stop]
         e_rows = elem[r0:r1] - sl.start
         A[r0:r1] = -np.einsum("ri,rin->rn", X[r0:r1], Fm[e_rows])
@@ -116,6 +149,36 @@ def assemble_operator(model: Model, near_ratio: float) -> np.ndarray:
     _parallel(fill, _chunks(len(pts), n // 3 + 1))
     A[np.arange(n), np.arange(n)] += 1.0
     return A
+
+
+def _point_blocks(n_points: int, blocks: int = 8):
+    step = max(1, -(-n_points // blocks))
+    return [slice(s, min(n_points, s + step)) for s in range(0, n_points, step)]
+
+
+def field_of(points_m, model: Model, near_ratio: float, x, near: NearPairs | None = None) -> np.ndarray:
+    """:func:`polarization_field` over blocks of points on a thread per core."""
+    pts = np.atleast_2d(np.asarray(points_m, dtype=float))
+    x = np.asarray(x, dtype=float)
+    out = np.empty((len(pts), 3, x.shape[1]))
+
+    def fill(sl):
+        out[sl] = polarization_field(pts[sl], model, near_ratio, x, _block(near, sl))
+
+    _parallel(fill, _point_blocks(len(pts)))
+    return out
+
+
+def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = None) -> np.ndarray:
+    """``(I - X F) x`` for x (n_dof, k), float64, without the matrix: the field of the
+    polarizations ``x`` at every collocation point through the compiled kernels (what
+    the mixed-precision refinement needs in float64, at a quarter of the float32 LU's
+    memory instead of the float64 matrix's twice)."""
+    x = np.asarray(x, dtype=float)
+    pts, _ = collocation(model)
+    X = _response_rows(model)
+    f = field_of(pts, model, near_ratio, x, near)  # (M, 3, k)
+    return x - np.einsum("ri,rik->rk", X, f[_element_of_dof(model)])
 
 
 def _parallel(func, items) -> None:
@@ -202,10 +265,8 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     """Assemble, factor once, solve for every unit excitation."""
     t0 = time.perf_counter()
     model = discretize(vehicle, disc) if model is None else model
-    A = assemble_operator(model, disc.near_ratio)
     rhs = right_hand_sides(vehicle, model)
-    x = solve_dense(A, rhs)
-    del A
+    x = solve_operator(model, disc.near_ratio, rhs)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,
@@ -222,21 +283,26 @@ REFINE_TOL = 1e-12
 REFINE_MAX_ITER = 10
 
 
-def solve_dense(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
-    """Solve ``A x = rhs`` (A (n, n) C-ordered float64, rhs (n, k)) to float64 accuracy.
+def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray) -> np.ndarray:
+    """Solve equation (1), ``(I - X F) x = rhs`` (rhs (n, k)), to float64 accuracy.
 
-    Mixed precision (as LAPACK's ``dsgesv``): LU of a float32 copy (half the time and
-    memory traffic of the float64 LU that dominates a vehicle solve), then iterative
-    refinement with float64 residuals, ``x += LU32⁻¹ (rhs − A x)``, until the residual is
-    below ``REFINE_TOL`` relative; each step gains ``~cond(A) · 6e-8``. If that does not
-    converge in ``REFINE_MAX_ITER`` steps (cond(A) near 1e7) the float64 LU is used,
-    factored in place (A is overwritten then)."""
+    Mixed precision (as LAPACK's ``dsgesv``): the operator assembled in float32 and
+    LU-factored in place (half the time and memory traffic of a float64 LU, which
+    dominates a vehicle solve), then iterative refinement with float64 residuals,
+    ``x += LU32⁻¹ (rhs − A x)``, ``A x`` computed without the matrix
+    (:func:`apply_operator`), until the residual is below ``REFINE_TOL`` relative; each
+    step gains ``~cond(A) · 6e-8``. Peak memory is the float32 matrix, 4 bytes per
+    entry. If the refinement does not converge in ``REFINE_MAX_ITER`` steps (cond(A)
+    near 1e7) the float64 operator is assembled and LU-factored instead."""
     rhs = np.asarray(rhs, float)
     vec = rhs.ndim == 1
     b = rhs[:, None] if vec else rhs
-    # A is C-ordered, so A.T is a Fortran-ordered view: its float32 copy is Fortran-ordered
-    # and LAPACK factors it in place; A x = b is solved as (A^T)^T x = b (trans=1)
-    lu32 = scipy.linalg.lu_factor(A.T.astype(np.float32, order="F"), overwrite_a=True, check_finite=False)
+    # A is C-ordered, so A.T is a Fortran-ordered view LAPACK factors in place;
+    # A x = b is solved as (A^T)^T x = b (trans=1)
+    near = _collocation_near_pairs(model, near_ratio)  # once, for the assembly and every residual
+    a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near)
+    lu32 = scipy.linalg.lu_factor(a32.T, overwrite_a=True, check_finite=False)
+    del a32
 
     def solve32(r):
         return scipy.linalg.lu_solve(lu32, r.astype(np.float32), trans=1, check_finite=False).astype(float)
@@ -244,27 +310,20 @@ def solve_dense(A: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     x = solve32(b)
     norm_b = np.maximum(np.linalg.norm(b, axis=0), np.finfo(float).tiny)
     for _ in range(REFINE_MAX_ITER):
-        r = b - A @ x
+        r = b - apply_operator(model, near_ratio, x, near)
         if np.all(np.linalg.norm(r, axis=0) <= REFINE_TOL * norm_b):
             return x[:, 0] if vec else x
         x += solve32(r)
-    lu32 = None  # free it before the float64 LU
-    lu = scipy.linalg.lu_factor(A.T, overwrite_a=True, check_finite=False)
+    lu32 = None  # free it before the float64 operator
+    a64 = assemble_operator(model, near_ratio, near=near)
+    lu = scipy.linalg.lu_factor(a64.T, overwrite_a=True, check_finite=False)
     x = scipy.linalg.lu_solve(lu, b, trans=1, check_finite=False)
     return x[:, 0] if vec else x
 
 
 def induced_field(solution: VehicleSolution, points_body_m) -> np.ndarray:
     """Field of the polarized parts at points (P, 3) for every column: (P, 3, n_columns)."""
-    pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
-    out = np.empty((len(pts), 3, len(solution.columns)))
-
-    def fill(sl):
-        Fm = field_matrix(pts[sl], solution.model, solution.discretization.near_ratio)
-        out[sl] = Fm @ solution.x
-
-    _parallel(fill, _chunks(len(pts), solution.model.n_dof // 3 + 1))
-    return out
+    return field_of(points_body_m, solution.model, solution.discretization.near_ratio, solution.x)
 
 
 def solve_excitation(vehicle: Vehicle, model: Model, b_ext_body_T, currents_A=None,
@@ -296,4 +355,4 @@ def total_field(vehicle: Vehicle, model: Model, x, points_body_m, b_ext_body_T, 
     for k, circ in enumerate(vehicle.circuits):
         if currents_A is not None and currents_A[k] != 0:
             out += currents_A[k] * circuit_field_per_ampere(circ, pts)
-    return out + field_matrix(pts, model, near_ratio) @ x
+    return out + polarization_field(pts, model, near_ratio, np.asarray(x, float)[:, None])[:, :, 0]
