@@ -955,7 +955,10 @@ def build_car(p: dict) -> Car:
                  "shell", "body_steel", "interior", thickness=0.0015, note="beam-to-tunnel brace, 24 mm tube")
     col0 = (x_ccb + 0.15, 0.37, z_ccb - 0.14)
     col1 = (x_ccb - 0.38, 0.37, z_ccb + 0.10)
-    car.add("steering_column", tube([col0, col1], 0.025), "shell", "body_steel", "interior",
+    # segments <= 0.08 m: the column jacket is the steel closest to the steering-column mount,
+    # and W there converged only once its segments were <= 0.1 m (0.25 m left W 1 % off;
+    # README, mesh-refinement study)
+    car.add("steering_column", tube([col0, col1], 0.025, max_seg=0.08), "shell", "body_steel", "interior",
             thickness=0.0025, note="steering column jacket tube 50 mm (2.5 mm wall stands in for jacket + shaft)")
     for side, yc in (("left", 0.37), ("right", -0.37)):
         xh, zh = p["x_hp_f"], p["z_hp_f"]
