@@ -1064,7 +1064,12 @@ def build_ev_drive(car: Car, p: dict, hw: float):
     car.add("hv_battery_cells", solid_box((cx0 - cx1, 2 * cy, cz1 - cz0)), "solid", "cell_can_array", "hv",
             position=((cx0 + cx1) / 2, 0.0, (cz0 + cz1) / 2),
             note="cell modules as one block with the effective (anisotropic) permeability of the steel cans")
-    # Rear drive unit: PMSM stator, rotor core, 6 NdFeB poles, reduction gears, half-shafts
+    # Rear drive unit: PMSM stator, rotor core, 8 NdFeB poles, reduction gears, half-shafts.
+    # 8 poles, not 6: the solver voxelizes solids on cubic grids, which have the 90-degree
+    # symmetry of an 8-pole rotor (every pattern invariant under a quarter turn has no net
+    # moment across the axis) but not the 60-degree one of a 6-pole rotor; with 6 poles the
+    # stator's induced moment came out 290 A m^2 at the default pitch and 130 A m^2 at 2/3 of it,
+    # where symmetry says ~0, and dominated b at every mount (README, mesh-refinement study)
     mc = (-WB + 0.22, -0.05, 0.30)
     stack = 0.135
     car.add("motor_stator", solid_ring(0.081, 0.125, stack, sections=24), "solid", "electrical_steel", "powertrain",
@@ -1075,14 +1080,15 @@ def build_ev_drive(car: Car, p: dict, hw: float):
             "powertrain", position=mc, rotation=AXIS_Y, note="rotor lamination stack")
     mag = solid_box((0.044, stack - 0.005, 0.006))
     m_each = 1.28 * 0.044 * (stack - 0.005) * 0.006 / MU0
-    for k in range(6):
-        th = 60.0 * k + 30.0
+    n_poles = 8
+    for k in range(n_poles):
+        th = 360.0 / n_poles * (k + 0.5)
         r = 0.072
         pos = (mc[0] + r * math.sin(math.radians(th)), mc[1], mc[2] + r * math.cos(math.radians(th)))
         car.add(f"motor_magnet_{k}", mag, "solid", "ndfeb", "powertrain", position=tuple(round(v, 5) for v in pos),
                 rotation=(0.0, th, 0.0), remanence=(0.0, 0.0, 1.28 if k % 2 == 0 else -1.28),
                 note=f"rotor pole {k}: sintered NdFeB 44 x 130 x 6 mm, radially polarized "
-                     f"({'N' if k % 2 == 0 else 'S'} out), {m_each:.1f} A m^2 each; 6 alternating poles cancel "
+                     f"({'N' if k % 2 == 0 else 'S'} out), {m_each:.1f} A m^2 each; {n_poles} alternating poles cancel "
                      "to first order (surface-magnet stand-in for the interior-PM rotor)")
     car.add("reduction_gears", solid_cyl(0.09, 0.15), "solid", "forged_steel", "powertrain",
             position=(-WB + 0.05, 0.115, 0.30), rotation=AXIS_Y, remanence=(0.0, 0.0, 0.0003),

@@ -211,3 +211,23 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
               for g in (1.0, 0.7, 0.35)]
     assert graded[0] > graded[1] > graded[2], graded
     assert graded[2] < 0.005, graded
+
+
+def test_permeable_part_next_to_a_magnet_is_split_whole():
+    """A permeable solid within 5 cm of a permanent magnet has every cube split (1 -> 8), not
+    only those near a sheet: a partial split broke the symmetry of the EV motor's stator around
+    its rotor poles and gave it a spurious induced moment. A part farther away keeps its cubes."""
+    core = trimesh.creation.box(extents=(0.16, 0.16, 0.08))
+    magnet = trimesh.creation.box(extents=(0.04, 0.04, 0.01))
+    parts = [
+        component("core", core, mu_r=800.0),
+        component("magnet", magnet, remanence_T=(0, 0, 1.2), mu_r=1.05, position=(0.0, 0.0, 0.07)),
+        component("far_core", core, mu_r=800.0, position=(1.0, 0.0, 0.0)),
+    ]
+    disc = Discretization(solid_pitch_m=0.04)
+    model = discretize(vehicle(parts), disc)
+    names = model.component_names
+    count = {n: int((model.cells.component == names.index(n)).sum()) for n in ("core", "far_core")}
+    pitch = {n: model.cells.dims_m[model.cells.component == names.index(n), 0] for n in ("core", "far_core")}
+    assert count["far_core"] == 4 * 4 * 2 and np.allclose(pitch["far_core"], 0.04)
+    assert count["core"] == 8 * 4 * 4 * 2 and np.allclose(pitch["core"], 0.02)

@@ -401,6 +401,13 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
         for c, d, a, chi, jr, idx in cell_parts:
             near = _distance_to_points(c, probe) < disc.contact_m + d[:, 0] / 2
             near &= np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
+            if (np.trace(chi[0]) / 3 >= 9.0 and np.linalg.norm(jr[0]) < 0.05
+                    and np.any(_distance_to_points(c, magnets[0]) < disc.contact_m + d[:, 0] / 2)):
+                # a permeable part a magnet's flux closes through (a motor's stator and rotor
+                # core) is split whole: split only where it touches a sheet, its cells lose the
+                # symmetry of the magnets around it and its induced moment, ~0 by symmetry,
+                # came out 200-290 A m^2 (an 8-pole rotor in its stator)
+                near = np.ones(len(c), dtype=bool)
             if near.any():
                 c, d, a = _split_cubes(c, d, a, near)
             n = len(c)
