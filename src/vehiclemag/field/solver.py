@@ -130,21 +130,26 @@ def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: N
     """The dense operator ``I - X F`` of equation (1), (n_dof, n_dof), C-ordered, in
     ``dtype`` (computed in float64, rounded as each block is stored). ``near``: the
     collocation points' :class:`NearPairs`, if already known."""
-    pts, _ = collocation(model)
+    pts, blocks = collocation(model)  # blocks: (F, 2, 3) sheet maps, (C, 3, 3) cell maps
     near = _collocation_near_pairs(model, near_ratio) if near is None else near
-    X = _response_rows(model)  # (n_dof, 3)
-    elem = _element_of_dof(model)
     n = model.n_dof
     A = np.empty((n, n), dtype=dtype)
-    # rows of element e are the dofs whose element is e; chunk over elements
-    starts = np.searchsorted(elem, np.arange(len(pts)))
-    bounds = np.append(starts, n)
+    n_sheets = len(model.sheets)
 
     def fill(sl):
         Fm = field_matrix(pts[sl], model, near_ratio, _block(near, sl))  # (m, 3, n)
-        r0, r1 = bounds[sl.start], bounds[sl.stop]
-        e_rows = elem[r0:r1] - sl.start
-        A[r0:r1] = -np.einsum("ri,rin->rn", X[r0:r1], Fm[e_rows])
+        # rows of each element = its (q, 3) map times its (3, n) field block: one batched
+        # matrix product per element kind, straight into the element's rows
+        for lo, hi, Xk, q, r_first in (
+            (sl.start, min(sl.stop, n_sheets), blocks[0] if n_sheets else None, 2, 0),
+            (max(sl.start, n_sheets), sl.stop, blocks[-1] if len(model.cells) else None, 3, 2 * n_sheets),
+        ):
+            if hi <= lo:
+                continue
+            e0 = lo - (0 if q == 2 else n_sheets)
+            rows = np.matmul(Xk[e0 : e0 + hi - lo], Fm[lo - sl.start : hi - sl.start])  # (k, q, n)
+            r0 = r_first + q * e0
+            A[r0 : r0 + q * (hi - lo)] = -rows.reshape(-1, n)
 
     _parallel(fill, _chunks(len(pts), n // 3 + 1))
     A[np.arange(n), np.arange(n)] += 1.0
