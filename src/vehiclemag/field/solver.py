@@ -156,8 +156,10 @@ def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: N
     return A
 
 
-def _point_blocks(n_points: int, blocks: int = 8):
-    step = max(1, -(-n_points // blocks))
+def _point_blocks(n_points: int, n_cells: int, blocks: int = 8):
+    """At least ``blocks`` ranges of points, each small enough that its (points x cells)
+    near-pair mask stays under ~4 MB."""
+    step = max(1, min(-(-n_points // blocks), 4_000_000 // max(n_cells, 1)))
     return [slice(s, min(n_points, s + step)) for s in range(0, n_points, step)]
 
 
@@ -170,7 +172,7 @@ def field_of(points_m, model: Model, near_ratio: float, x, near: NearPairs | Non
     def fill(sl):
         out[sl] = polarization_field(pts[sl], model, near_ratio, x, _block(near, sl))
 
-    _parallel(fill, _point_blocks(len(pts)))
+    _parallel(fill, _point_blocks(len(pts), len(model.cells)))
     return out
 
 
