@@ -162,8 +162,8 @@ class GyroAidedCalibrator(Calibrator):
             return CalibrationResult.refused(
                 name, f"fitted gyro scale error {k:+.1%} beyond ±{self.max_scale_error:.0%}",
                 params={"gyro_scale_error": k, "drift_radps": beta})
-        A, c2, res = fit_planar_known_angles(p, (1.0 + k) * theta + beta * t_rel)
         phi = (1.0 + k) * theta + beta * t_rel
+        A, c2, res = fit_planar_known_angles(p, phi)
         span = float(phi.max() - phi.min())  # with the fitted bias and scale taken out
         if span < self.min_span_rad:
             return CalibrationResult.refused(

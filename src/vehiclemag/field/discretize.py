@@ -399,10 +399,10 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
             break
         probe = np.concatenate([sheet_pts, sheet_verts]) if len(sheet_pts) else sheet_pts
         for c, d, a, chi, jr, idx in cell_parts:
-            near = _distance_to_points(c, probe) < disc.contact_m + d[:, 0] / 2
-            near &= np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
-            if (np.trace(chi[0]) / 3 >= 9.0 and np.linalg.norm(jr[0]) < 0.05
-                    and np.any(_distance_to_points(c, magnets[0]) < disc.contact_m + d[:, 0] / 2)):
+            permeable = np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
+            reach = disc.contact_m + d[:, 0] / 2
+            near = (_distance_to_points(c, probe) < reach) & permeable
+            if permeable and np.linalg.norm(jr[0]) < 0.05 and np.any(_distance_to_points(c, magnets[0]) < reach):
                 # a permeable part a magnet's flux closes through (a motor's stator and rotor
                 # core) is split whole: split only where it touches a sheet, its cells lose the
                 # symmetry of the magnets around it and its induced moment, ~0 by symmetry,

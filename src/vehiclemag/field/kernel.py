@@ -214,10 +214,15 @@ def near_pairs(points, centers, dims, axes, near_ratio: float) -> NearPairs:
     return NearPairs(mask, ii, cc, -N)
 
 
+def check_out(out, n_points: int) -> None:
+    """The output arrays of the compiled field kernels: C-ordered float64 (P, 3, m)."""
+    if out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 3 or out.shape[0] != n_points:
+        raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
+
+
 def _columns(points, centers, out):
     pts = np.ascontiguousarray(np.atleast_2d(points), dtype=float)
-    if out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 3 or out.shape[0] != len(pts):
-        raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
+    check_out(out, len(pts))
     c = np.asarray(centers, dtype=float)
     return pts, tuple(np.ascontiguousarray(c[:, j]) for j in range(3))
 

@@ -28,6 +28,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from vehiclemag.field.kernel import check_out
+
 
 def edge_field(points, edge_a, edge_b):
     """Field at points (P, 3) of unit line charge on each edge (E, 3)->(E, 3): (P, 3, E).
@@ -141,17 +143,12 @@ def _edge_geometry(vertices, edges):
             *(np.ascontiguousarray(u[:, j]) for j in range(3)), L)
 
 
-def _check_out(out, n_points):
-    if out.dtype != np.float64 or not out.flags.c_contiguous or out.ndim != 3 or out.shape[0] != n_points:
-        raise ValueError("out must be a C-ordered float64 (P, 3, n) array")
-
-
 def charge_field(points, vertices, edges, charge, out) -> None:
     """Add to ``out`` (P, 3, k) the field at points (P, 3) of line charges ``charge``
     (E, k) [T m] on the edges (E, 2) of ``vertices``: k charge patterns at once, each a
     column (compiled, the formula of the module docstring)."""
     pts = np.ascontiguousarray(points, dtype=float)
-    _check_out(out, len(pts))
+    check_out(out, len(pts))
     q = np.ascontiguousarray(charge, dtype=float)
     if q.shape != (len(edges), out.shape[2]):
         raise ValueError(f"charge must be (E, k) = ({len(edges)}, {out.shape[2]}), got {q.shape}")
@@ -168,6 +165,6 @@ def dof_field_matrix(points, vertices, edges, face_edge, weight, out, col0: int 
     ``charge_map.T`` applied to :func:`edge_field`, which ``tests/test_kernel.py``
     checks it against, without the (P, 3, E) intermediate."""
     pts = np.ascontiguousarray(points, dtype=float)
-    _check_out(out, len(pts))
+    check_out(out, len(pts))
     _dof_field_kernel(pts, *_edge_geometry(vertices, edges), np.ascontiguousarray(face_edge, dtype=np.int64),
                       np.ascontiguousarray(weight, dtype=float), out, int(col0))

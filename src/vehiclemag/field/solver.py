@@ -73,14 +73,25 @@ def polarization_field(points_m, model: Model, near_ratio: float, x, near: NearP
     once: (P, 3, k) [T]. The same as ``field_matrix(points) @ x`` without the (P, 3, n_dof)
     matrix: the sheets' unknowns become edge line charges (``charge_map @ x``), the cells'
     their polarization vectors, and the compiled kernels sum their fields pair by pair."""
-    pts = np.atleast_2d(np.asarray(points_m, dtype=float))
+    return _sources_field(points_m, model, near_ratio, *_sources(model, x), near)
+
+
+def _sources(model: Model, x):
+    """(edge line charges (E, k) [T m], cell polarizations (C, 3, k) [T]) of ``x`` (n_dof, k)."""
     x = np.asarray(x, dtype=float)
+    F = len(model.sheets)
+    charge = model.sheets.charge_map @ x[: 2 * F] if F else None
+    pol = x[2 * F:].reshape(len(model.cells), 3, -1) if len(model.cells) else None
+    return charge, pol, x.shape[1]
+
+
+def _sources_field(points_m, model: Model, near_ratio: float, charge, pol, k: int, near=None) -> np.ndarray:
+    pts = np.atleast_2d(np.asarray(points_m, dtype=float))
     sh, ce = model.sheets, model.cells
-    out = np.zeros((len(pts), 3, x.shape[1]))
-    if len(sh):
-        charge_field(pts, sh.vertices_m, sh.edges[0], sh.charge_map @ x[: 2 * len(sh)], out)
-    if len(ce):
-        pol = x[2 * len(sh):].reshape(len(ce), 3, -1)
+    out = np.zeros((len(pts), 3, k))
+    if charge is not None:
+        charge_field(pts, sh.vertices_m, sh.edges[0], charge, out)
+    if pol is not None:
         cell_field(pts, ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, out, near)
     return out
 
@@ -164,13 +175,14 @@ def _point_blocks(n_points: int, n_cells: int, blocks: int = 8):
 
 
 def field_of(points_m, model: Model, near_ratio: float, x, near: NearPairs | None = None) -> np.ndarray:
-    """:func:`polarization_field` over blocks of points on a thread per core."""
+    """:func:`polarization_field` over blocks of points on a thread per core (the sources,
+    edge charges and cell polarizations, computed once for all blocks)."""
     pts = np.atleast_2d(np.asarray(points_m, dtype=float))
-    x = np.asarray(x, dtype=float)
-    out = np.empty((len(pts), 3, x.shape[1]))
+    sources = _sources(model, x)
+    out = np.empty((len(pts), 3, sources[2]))
 
     def fill(sl):
-        out[sl] = polarization_field(pts[sl], model, near_ratio, x, _block(near, sl))
+        out[sl] = _sources_field(pts[sl], model, near_ratio, *sources, _block(near, sl))
 
     _parallel(fill, _point_blocks(len(pts), len(model.cells)))
     return out
