@@ -7,7 +7,7 @@ finer by about 2/3 (the study's "next finer" levels):
 * ``fine_shell``: every shell triangle's longest edge 0.30 -> 0.20 m;
 * ``fine_mounts``: the grading near the mounts 0.7x finer (grade and its floor);
 * ``fine_magnets``: the graded split near magnets 0.7x finer;
-* ``fine_solid``: solid pitch / 1.5;
+* ``fine_solid``: solid pitch / 1.5 (and the pitch of the iron next to magnets);
 * ``fine_near_mounts``: sheets within 0.8 m of any mount split to <= 0.15 m.
 
 It reports W and b at every named mount for each, and the change from the default to
@@ -36,6 +36,8 @@ from vehiclemag.vehicle import resolve_vehicle
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--preset", default="hatchback")
+    ap.add_argument("--levels", nargs="+", default=None,
+                    help="only these levels (default: all; 'default' is always solved)")
     args = ap.parse_args()
     veh = resolve_vehicle(args.preset)
     base = Discretization()
@@ -49,9 +51,15 @@ def main() -> None:
         "fine_mounts": replace(base, mount_grade=base.mount_grade * 0.7,
                                mount_min_edge_m=base.mount_min_edge_m * 0.7),
         "fine_magnets": replace(base, contact_grade=base.contact_grade * 0.7),
-        "fine_solid": replace(base, solid_pitch_m=base.solid_pitch_m / 1.5),
+        "fine_solid": replace(base, solid_pitch_m=base.solid_pitch_m / 1.5,
+                              magnet_iron_pitch_m=base.magnet_iron_pitch_m / 1.5),
         "fine_near_mounts": replace(base, focus_points_m=focus, focus_radius_m=0.8, focus_edge_m=0.15),
     }
+    if args.levels:
+        unknown = set(args.levels) - set(levels)
+        if unknown:
+            ap.error(f"unknown level(s) {sorted(unknown)}; choose from {sorted(levels)}")
+        levels = {k: v for k, v in levels.items() if k == "default" or k in args.levels}
     out = {"preset": veh.name, "mounts": mounts, "levels": {}}
     resp = {}
     for name, disc in levels.items():

@@ -20,7 +20,7 @@ import trimesh
 
 from tests._vehicles import component, vehicle
 from vehiclemag.field.discretize import Discretization, discretize
-from vehiclemag.field.kernel import cell_field_matrix, exact_tensor, far_tensor, interaction_tensor
+from vehiclemag.field.kernel import cell_field, cell_field_matrix, exact_tensor, far_tensor, interaction_tensor
 from vehiclemag.field.sheet import dof_field_matrix, edge_field
 
 
@@ -123,8 +123,8 @@ def test_far_expansion_error_falls_as_fourth_power():
 def test_compiled_cell_kernel_matches_interaction_tensor(sheet_model):
     ce = sheet_model.cells
     rng = np.random.default_rng(5)
-    # cubes from the model, plus two rotated plates (not cubes: all their pairs go
-    # through the expansion / exact form)
+    # cubes from the model, plus two rotated plates (not cubes: their far pairs take the
+    # compiled second-order expansion, their near pairs the exact form)
     centers = np.vstack([ce.center_m, [[0.5, 0.1, 0.2], [-0.4, 0.3, 0.6]]])
     dims = np.vstack([ce.dims_m, [[0.1, 0.02, 0.001], [0.05, 0.05, 0.002]]])
     axes = np.concatenate([ce.axes, Rotation.random(2, random_state=6).as_matrix()])
@@ -138,6 +138,14 @@ def test_compiled_cell_kernel_matches_interaction_tensor(sheet_model):
     ref = -N.reshape(len(pts), n, 3, 3).transpose(0, 2, 1, 3).reshape(len(pts), 3, 3 * n)
     assert np.all(np.isnan(out[:, :, :2]))
     assert np.abs(out[:, :, 2:] - ref).max() <= 1e-12 * np.abs(ref).max()
+    plates = slice(2 + 3 * (n - 2), None)  # the plates' columns against their own scale
+    assert np.abs(out[:, :, plates] - ref[:, :, 3 * (n - 2):]).max() <= 1e-12 * np.abs(ref[:, :, 3 * (n - 2):]).max()
+    # the matrix-free kernel (k polarization patterns at once) agrees with the matrix
+    pol = rng.normal(size=(n, 3, 4))
+    got = np.zeros((len(pts), 3, 4))
+    cell_field(pts, centers, dims, axes, 4.0, pol, got)
+    want = np.einsum("pim,mk->pik", ref, pol.reshape(3 * n, 4))
+    assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
 
 
 def test_matrix_free_field_and_operator_match_the_assembled_matrix(sheet_model):

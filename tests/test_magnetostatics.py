@@ -1,10 +1,12 @@
 """Magnetostatics against analytic solutions, with the formula, source and tolerance in each test.
 
 References: J.D. Jackson, Classical Electrodynamics, 3rd ed. (1999): sec. 5.10
-(uniformly magnetized sphere), 5.11 and problem 5.? / the standard result for a
-permeable sphere and spherical shell in a uniform field (also DESIGN.md sec. 3);
-Biot-Savart for a long straight wire.
+(uniformly magnetized sphere), 5.11 (magnetized sphere in an external field: the
+permeable sphere in a uniform field), 5.12 (spherical shell of permeable material in a
+uniform field: shielding) (also DESIGN.md sec. 3); Biot-Savart for a long straight wire.
 """
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -213,10 +215,13 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     assert graded[2] < 0.005, graded
 
 
-def test_permeable_part_next_to_a_magnet_is_split_whole():
-    """A permeable solid within 5 cm of a permanent magnet has every cube split (1 -> 8), not
-    only those near a sheet: a partial split broke the symmetry of the EV motor's stator around
-    its rotor poles and gave it a spurious induced moment. A part farther away keeps its cubes."""
+def test_iron_in_a_magnets_field_gets_its_own_finer_grid():
+    """A permeable solid in which a permanent magnet's field reaches 10 mT is voxelized whole
+    at ``magnet_iron_pitch_m``: split only where it touched a sheet, the EV motor's stator lost
+    the symmetry of its rotor poles and got a spurious induced moment, and on the 0.08 m grid
+    its cubes held twice its volume. A part farther away keeps the ordinary pitch. The magnet
+    (J = 1.2 T, 16 cm^3: m = 15 A m^2) gives 2 mu0 m / (4 pi r^3) = 47 mT at the core's nearest
+    cell centres (r = 4 cm) and 3 uT at the far core (1 m)."""
     core = trimesh.creation.box(extents=(0.16, 0.16, 0.08))
     magnet = trimesh.creation.box(extents=(0.04, 0.04, 0.01))
     parts = [
@@ -224,10 +229,13 @@ def test_permeable_part_next_to_a_magnet_is_split_whole():
         component("magnet", magnet, remanence_T=(0, 0, 1.2), mu_r=1.05, position=(0.0, 0.0, 0.07)),
         component("far_core", core, mu_r=800.0, position=(1.0, 0.0, 0.0)),
     ]
-    disc = Discretization(solid_pitch_m=0.04)
+    disc = Discretization(solid_pitch_m=0.04, magnet_iron_pitch_m=0.02, contact_levels=0)
     model = discretize(vehicle(parts), disc)
     names = model.component_names
     count = {n: int((model.cells.component == names.index(n)).sum()) for n in ("core", "far_core")}
-    pitch = {n: model.cells.dims_m[model.cells.component == names.index(n), 0] for n in ("core", "far_core")}
+    pitch = {n: model.cells.dims_m[model.cells.component == names.index(n)] for n in ("core", "far_core")}
     assert count["far_core"] == 4 * 4 * 2 and np.allclose(pitch["far_core"], 0.04)
-    assert count["core"] == 8 * 4 * 4 * 2 and np.allclose(pitch["core"], 0.02)
+    assert count["core"] == 8 * 8 * 4 and np.allclose(pitch["core"], 0.02)
+    # above the threshold's reach the core keeps the ordinary grid
+    model = discretize(vehicle(parts), replace(disc, magnet_iron_field_T=1.0))
+    assert int((model.cells.component == model.component_names.index("core")).sum()) == 4 * 4 * 2

@@ -7,14 +7,18 @@
   rejected: squares of a triangle's area do not tile a curved sheet, the charges
   at their mismatched faces do not cancel, and a mu_r = 300 spherical shell's
   shielding factor came out 2-3x wrong at 1,280 cells (see the README).
-* Solids (watertight volumes) are voxelized in their own frame on a cubic grid of
-  pitch ``solid_pitch_m`` (finer for small parts, so each has at least
-  ``min_solid_cells``), centred on the part's bounding box. The cubes tile
+* Solids (watertight volumes) are voxelized in their own frame on a regular grid
+  that tiles the part's bounding box, about ``solid_pitch_m`` apart (finer for small
+  parts, so each has at least ``min_solid_cells``; one layer as thick as the part
+  along an axis thinner than the pitch: a magnet plate, a brake disc); iron in a
+  magnet's field gets its own finer grid (``magnet_iron_pitch_m``). The cells tile
   exactly (faces of neighbours coincide, so their surface charges cancel: cubes
   scaled to the mesh volume would leave gaps or overlaps whose charges spoil the
   solution at high mu_r). The staircase volume error falls with the pitch; for
-  remanence the polarization is scaled by mesh volume / cell volume so the
-  remanent moment is exact at any pitch.
+  remanence the polarization is scaled by mesh volume / cell volume so the remanent
+  moment is exact at any pitch. Cells of different parts closer than a pitch would
+  overlap; they are cut apart (:mod:`vehiclemag.field.cell_overlaps`), and
+  intersecting meshes are refused.
 
 All cell data are in the body frame [m, T].
 """
@@ -29,6 +33,7 @@ import trimesh
 from scipy import sparse
 
 from vehiclemag.errors import InputError
+from vehiclemag.field.cell_overlaps import OverlapReport, resolve_overlaps
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle import Component, Vehicle
 
@@ -51,6 +56,13 @@ class Discretization:
         ``|B_m| (edge / d)^2``, so the grading relaxes where the magnets' field is weak
         (a tweeter's, a multipole rotor's). Default from the study of a woofer 4 cm
         from a door skin (tests/test_magnetostatics.py, README).
+    magnet_iron_pitch_m, magnet_iron_field_T : voxel pitch [m] of a permeable solid
+        (mu_r >= 10) in which the permanent magnets' field (their cells as dipoles) reaches
+        ``magnet_iron_field_T`` [T] (an EV motor's stator and rotor core, which the
+        magnets' flux closes through: 20-140 mT at their cells; the reduction gears 25 mm
+        from the magnets see 2 mT). On the 0.08 m grid the EV's 44 mm-wall stator came
+        out as 16 cubes of twice its volume, and its induced moment, ~0 by the symmetry of
+        the 8 alternating poles, was tens of A m^2 and moved with the pitch (README).
     contact_levels, contact_m : where a sheet and a permeable solid (mu_r >= 10)
         come closer than ``contact_m`` [m] (parts bolted together: a gearbox by a
         rail, a hub in a rim), the sheet triangles there are split (1 -> 4) and the
@@ -78,6 +90,8 @@ class Discretization:
     contact_grade: float = 0.7
     contact_min_edge_m: float = 0.025
     contact_field_T: float = 3e-4
+    magnet_iron_pitch_m: float = 0.02
+    magnet_iron_field_T: float = 0.01
     mount_grade: float = 0.7
     mount_min_edge_m: float = 0.05
     focus_points_m: tuple = ()
@@ -85,7 +99,7 @@ class Discretization:
     focus_edge_m: float = 0.0
 
     def __post_init__(self):
-        for name in ("shell_edge_m", "solid_pitch_m", "near_ratio"):
+        for name in ("shell_edge_m", "solid_pitch_m", "magnet_iron_pitch_m", "near_ratio"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise InputError(f"Discretization.{name} must be > 0, got {v!r}")
@@ -275,16 +289,23 @@ def mount_refine(v, f, mounts_m, disc: Discretization):
 
 
 def solid_cells(component: Component, pitch_m: float, min_cells: int):
-    """Cubic cells of a solid component: (center, dims, axes, mesh volume / cell volume), body frame."""
+    """Cells of a solid component: (center, dims, axes), body frame.
+
+    A regular grid in the part's own frame that tiles its bounding box exactly: along each
+    axis ``ceil(extent / pitch)`` cells (finer until the part has ``min_cells`` cells),
+    each ``extent / count`` long, so no cell reaches past the box (a 90 mm battery block
+    on a 80 mm grid of cubes reached 35 mm past both faces, through the tray under it);
+    a cell exists where its centre is inside the mesh. The cells are cuboids with sides
+    within a factor 2 of each other (one layer as thick as the part along an axis thinner
+    than the pitch: a magnet plate, a brake disc)."""
     mesh = component.mesh_component
     volume = float(mesh.volume)
     pitch = min(pitch_m, (volume / min_cells) ** (1.0 / 3.0))
     lo, hi = mesh.bounds
     for _ in range(8):
-        # a grid centred on the bounding box, so symmetric parts get symmetric cells
         counts = np.maximum(1, np.ceil((hi - lo) / pitch - 1e-9).astype(int))
-        mid = (lo + hi) / 2
-        axes_1d = [mid[k] + (np.arange(counts[k]) - (counts[k] - 1) / 2) * pitch for k in range(3)]
+        step = (hi - lo) / counts
+        axes_1d = [lo[k] + (np.arange(counts[k]) + 0.5) * step[k] for k in range(3)]
         grid = np.stack(np.meshgrid(*axes_1d, indexing="ij"), axis=-1).reshape(-1, 3)
         inside = grid[mesh.contains(grid)]
         if len(inside) >= min_cells:
@@ -294,10 +315,16 @@ def solid_cells(component: Component, pitch_m: float, min_cells: int):
         raise InputError(f"component {component.name!r}: solid too thin to voxelize")
     R = component.R_body_from_component.as_matrix()
     center = inside @ R.T + component.position_body_m
-    dims = np.full((len(inside), 3), pitch)
+    dims = np.broadcast_to(step, (len(inside), 3)).copy()
     axes = np.broadcast_to(R, (len(inside), 3, 3)).copy()
-    fill = volume / (len(inside) * pitch**3)
-    return center, dims, axes, fill
+    return center, dims, axes
+
+
+def contains_body(component: Component, points_body_m) -> np.ndarray:
+    """(k,) bool: the solid's mesh contains the body-frame points."""
+    R = component.R_body_from_component.as_matrix()
+    local = (np.asarray(points_body_m, float).reshape(-1, 3) - component.position_body_m) @ R
+    return component.mesh_component.contains(local)
 
 
 def _split_cubes(center, dims, axes, select):
@@ -400,14 +427,8 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
         probe = np.concatenate([sheet_pts, sheet_verts]) if len(sheet_pts) else sheet_pts
         for c, d, a, chi, jr, idx in cell_parts:
             permeable = np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
-            reach = disc.contact_m + d[:, 0] / 2
+            reach = disc.contact_m + d.max(axis=1) / 2
             near = (_distance_to_points(c, probe) < reach) & permeable
-            if permeable and np.linalg.norm(jr[0]) < 0.05 and np.any(_distance_to_points(c, magnets[0]) < reach):
-                # a permeable part a magnet's flux closes through (a motor's stator and rotor
-                # core) is split whole: split only where it touches a sheet, its cells lose the
-                # symmetry of the magnets around it and its induced moment, ~0 by symmetry,
-                # came out 200-290 A m^2 (an 8-pole rotor in its stator)
-                near = np.ones(len(c), dtype=bool)
             if near.any():
                 c, d, a = _split_cubes(c, d, a, near)
             n = len(c)
@@ -419,11 +440,14 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
 
 @dataclass(frozen=True)
 class Model:
-    """The discretized vehicle: sheet triangles (shells) and cubic cells (solids)."""
+    """The discretized vehicle: sheet triangles (shells) and rectangular cells (solids);
+    ``overlaps``: what removing overlaps between solids' cells changed (None when the
+    model was rebuilt from a cache entry)."""
 
     sheets: Sheets
     cells: Cells
     component_names: tuple[str, ...]
+    overlaps: OverlapReport | None = None
 
     @property
     def n_dof(self) -> int:
@@ -444,6 +468,8 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
     names = []
     sheet_parts, cell_parts = [], []
     mounts_m = np.array([m.position_body_m for m in vehicle.mounts.values()]).reshape(-1, 3)
+    solids = []  # (part index, component, chi, jr) of the solid parts, cells resolved together
+    raw = []
     for comp in vehicle.magnetic_components:
         idx = len(names)
         names.append(comp.name)
@@ -456,10 +482,37 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
             sheet_parts.append((v, f, np.full(n, comp.thickness_m), np.broadcast_to(chi, (n, 3, 3)),
                                 np.broadcast_to(jr, (n, 3)), np.full(n, idx)))
         else:
-            c, d, a, fill = solid_cells(comp, disc.solid_pitch_m, disc.min_solid_cells)
-            n = len(c)
-            cell_parts.append((c, d, a, np.broadcast_to(chi, (n, 3, 3)), np.broadcast_to(jr * fill, (n, 3)),
-                               np.full(n, idx)))
+            solids.append((idx, comp, chi, jr))
+            raw.append(solid_cells(comp, disc.solid_pitch_m, disc.min_solid_cells))
+    if solids:
+        magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
+                   for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
+        if magnets:
+            magnets = (np.concatenate([m[0] for m in magnets]), np.concatenate([m[1] for m in magnets]))
+            for k, (_idx, comp, chi, jr) in enumerate(solids):
+                if (np.trace(chi) / 3 >= 9.0 and np.linalg.norm(jr) < 0.05
+                        and magnet_field_T(raw[k][0], magnets).max() >= disc.magnet_iron_field_T):
+                    # iron the magnets' flux closes through, on its own finer grid
+                    raw[k] = solid_cells(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),
+                                         disc.min_solid_cells)
+        c, d, a, part, report = resolve_overlaps(
+            np.concatenate([r[0] for r in raw]), np.concatenate([r[1] for r in raw]),
+            np.concatenate([r[2] for r in raw]),
+            np.concatenate([np.full(len(r[0]), k) for k, r in enumerate(raw)]),
+            np.array([np.linalg.norm(s[3]) for s in solids]),
+            lambda k, pts: contains_body(solids[k][1], pts), [s[1].name for s in solids])
+        for k, (idx, comp, chi, jr) in enumerate(solids):
+            sel = part == k
+            n = int(sel.sum())
+            if n == 0:
+                raise InputError(f"component {comp.name!r}: no cell left after removing its overlaps "
+                                 "with neighbouring solids (refine Discretization.solid_pitch_m)")
+            # remanence scaled so the remanent moment is exact: mesh volume / cell volume
+            fill = comp.volume_m3 / float(np.prod(d[sel], axis=1).sum())
+            cell_parts.append((c[sel], d[sel], a[sel], np.broadcast_to(chi, (n, 3, 3)),
+                               np.broadcast_to(jr * fill, (n, 3)), np.full(n, idx)))
+    else:
+        report = None
     if not names:
         raise InputError(f"vehicle {vehicle.name!r} has no magnetic component")
     names = tuple(names)
@@ -479,4 +532,4 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
                       np.ascontiguousarray(cat[4]), cat[5].astype(np.int32), names)
     else:
         cells = _empty_cells(names)
-    return Model(sheets, cells, names)
+    return Model(sheets, cells, names, report)

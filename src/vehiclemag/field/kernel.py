@@ -126,13 +126,52 @@ def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
     return out
 
 
+@numba.njit(nogil=True, cache=True, error_model="numpy", inline="always")
+def _minus_far_N(x, y, z, A, w, volume, m):  # pragma: no cover - compiled
+    # -N of the second-order expansion (far_tensor) of a cuboid with axes A (columns),
+    # w = dims^2 / 24, at displacement (x, y, z) in the body frame, written to m (3, 3)
+    lx = A[0, 0] * x + A[1, 0] * y + A[2, 0] * z
+    ly = A[0, 1] * x + A[1, 1] * y + A[2, 1] * z
+    lz = A[0, 2] * x + A[1, 2] * y + A[2, 2] * z
+    loc = (lx, ly, lz)
+    r2 = lx * lx + ly * ly + lz * lz
+    ir = 1.0 / np.sqrt(r2)
+    ir2 = ir * ir
+    ir5 = ir2 * ir2 * ir
+    ir7 = ir5 * ir2
+    ir9 = ir7 * ir2
+    s1 = w[0] * lx * lx + w[1] * ly * ly + w[2] * lz * lz
+    w_tot = w[0] + w[1] + w[2]
+    c = volume / (4.0 * np.pi)  # -N_local = c (hess + corr)
+    nl = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            xx = loc[i] * loc[j]
+            v = (3.0 * xx) * ir5 + 105.0 * xx * s1 * ir9 - 15.0 * (2.0 * (w[i] + w[j]) + w_tot) * xx * ir7
+            if i == j:
+                v += -r2 * ir5 - 15.0 * s1 * ir7 + 3.0 * (w_tot + 2.0 * w[i]) * ir5
+            nl[i, j] = c * v
+    for i in range(3):
+        for j in range(3):
+            acc = 0.0
+            for k in range(3):
+                for l in range(3):
+                    acc += A[i, k] * nl[k, l] * A[j, l]
+            m[i, j] = acc
+
+
 @numba.njit(nogil=True, cache=True, error_model="numpy")
-def _cube_dipole_kernel(points, cx, cy, cz, volume, near, out, col0):  # pragma: no cover - compiled
+def _cell_far_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, out, col0):  # pragma: no cover - compiled
+    # far pairs: the dipole for cubes, the second-order expansion for the cuboids (indices ``cuboid``)
     c4pi = 1.0 / (4.0 * np.pi)
+    m = np.empty((3, 3))
+    is_cuboid = np.zeros(cx.shape[0], dtype=np.bool_)
+    for c in cuboid:
+        is_cuboid[c] = True
     for i in range(points.shape[0]):
         px, py, pz = points[i, 0], points[i, 1], points[i, 2]
         for c in range(cx.shape[0]):
-            if near[i, c]:
+            if near[i, c] or is_cuboid[c]:
                 continue
             x, y, z = px - cx[c], py - cy[c], pz - cz[c]
             r2 = x * x + y * y + z * z
@@ -146,16 +185,28 @@ def _cube_dipole_kernel(points, cx, cy, cz, volume, near, out, col0):  # pragma:
             out[i, 0, k + 1] = out[i, 1, k] = g3 * x * y
             out[i, 0, k + 2] = out[i, 2, k] = g3 * x * z
             out[i, 1, k + 2] = out[i, 2, k + 1] = g3 * y * z
+        for c in cuboid:
+            if near[i, c]:
+                continue
+            _minus_far_N(px - cx[c], py - cy[c], pz - cz[c], axes[c], w[c], volume[c], m)
+            k = col0 + 3 * c
+            for a in range(3):
+                for b in range(3):
+                    out[i, a, k + b] = m[a, b]
 
 
 @numba.njit(nogil=True, cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
-def _cube_dipole_apply_kernel(points, cx, cy, cz, volume, near, pol_t, out):  # pragma: no cover - compiled
+def _cell_far_apply_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, pol_t, out):  # pragma: no cover - compiled
     # pol_t (k, 3, n): polarization patterns, cells contiguous; sums over cells in any
     # order (reassoc, FMA; no approximate arithmetic), so the loops vectorize
     c4pi = 1.0 / (4.0 * np.pi)
     n = cx.shape[0]
     x, y, z = np.empty(n), np.empty(n), np.empty(n)
     r2, g = np.empty(n), np.empty(n)
+    m = np.empty((3, 3))
+    is_cuboid = np.zeros(n, dtype=np.bool_)
+    for c in cuboid:
+        is_cuboid[c] = True
     for i in range(points.shape[0]):
         px, py, pz = points[i, 0], points[i, 1], points[i, 2]
         for c in range(n):
@@ -163,7 +214,7 @@ def _cube_dipole_apply_kernel(points, cx, cy, cz, volume, near, pol_t, out):  # 
             rr = x[c] * x[c] + y[c] * y[c] + z[c] * z[c]
             r2[c] = rr
             # -N J = V (3 d (d.J) - r^2 J) / (4 pi r^5); near pairs are added elsewhere
-            g[c] = 0.0 if near[i, c] else c4pi * volume[c] / (rr * rr * np.sqrt(rr))
+            g[c] = 0.0 if (near[i, c] or is_cuboid[c]) else c4pi * volume[c] / (rr * rr * np.sqrt(rr))
         for k in range(pol_t.shape[0]):
             jx, jy, jz = pol_t[k, 0], pol_t[k, 1], pol_t[k, 2]
             sx = sy = sz = 0.0
@@ -175,15 +226,23 @@ def _cube_dipole_apply_kernel(points, cx, cy, cz, volume, near, pol_t, out):  # 
             out[i, 0, k] += sx
             out[i, 1, k] += sy
             out[i, 2, k] += sz
+        for c in cuboid:
+            if near[i, c]:
+                continue
+            _minus_far_N(x[c], y[c], z[c], axes[c], w[c], volume[c], m)
+            for k in range(pol_t.shape[0]):
+                jx, jy, jz = pol_t[k, 0, c], pol_t[k, 1, c], pol_t[k, 2, c]
+                out[i, 0, k] += m[0, 0] * jx + m[0, 1] * jy + m[0, 2] * jz
+                out[i, 1, k] += m[1, 0] * jx + m[1, 1] * jy + m[1, 2] * jz
+                out[i, 2, k] += m[2, 0] * jx + m[2, 1] * jy + m[2, 2] * jz
 
 
 @dataclass(frozen=True)
 class NearPairs:
-    """The (point, cell) pairs the compiled dipole kernels leave out, and their tensors.
+    """The (point, cell) pairs the compiled far-field kernels leave out, and their tensors.
 
-    ``mask`` (P, n) bool: the pair is within ``near_ratio`` cell sizes of a cubic cell
-    (exact cuboid form), or belongs to a non-cubic cell (exact or second-order form),
-    :func:`interaction_tensor` either way; ``point``, ``cell`` (m,) its pairs in
+    ``mask`` (P, n) bool: the pair is within ``near_ratio`` cell sizes of the cell
+    (magpylib's exact cuboid form, :func:`interaction_tensor`); ``point``, ``cell`` (m,) its pairs in
     row-major order and ``minus_N`` (m, 3, 3) their ``-N``. Computed once for a point
     set (the collocation points of a solve serve the assembly and every residual)."""
 
@@ -203,12 +262,11 @@ def near_pairs(points, centers, dims, axes, near_ratio: float) -> NearPairs:
     pts = np.atleast_2d(np.asarray(points, dtype=float))
     centers, dims = np.asarray(centers, dtype=float), np.asarray(dims, dtype=float)
     side = dims.max(axis=1)
-    cube = np.ptp(dims, axis=1) <= 1e-12 * side
     mask = np.empty((len(pts), len(centers)), dtype=bool)
     step = max(1, 2_000_000 // max(len(centers), 1))
     for s in range(0, len(pts), step):
         d = pts[s : s + step, None, :] - centers[None]
-        mask[s : s + step] = (np.sqrt(np.einsum("pci,pci->pc", d, d)) < near_ratio * side) | ~cube
+        mask[s : s + step] = np.sqrt(np.einsum("pci,pci->pc", d, d)) < near_ratio * side
     ii, cc = np.nonzero(mask)
     N = interaction_tensor(pts[ii] - centers[cc], dims[cc], np.asarray(axes)[cc], near_ratio)
     return NearPairs(mask, ii, cc, -N)
@@ -220,11 +278,15 @@ def check_out(out, n_points: int) -> None:
         raise ValueError("out must be a C-ordered float64 (P, 3, m) array")
 
 
-def _columns(points, centers, out):
+def _columns(points, centers, dims, axes, out):
+    """The kernels' arguments: points, centre columns, volumes, axes, w = dims^2 / 24 and
+    the indices of the non-cubic cells."""
     pts = np.ascontiguousarray(np.atleast_2d(points), dtype=float)
     check_out(out, len(pts))
-    c = np.asarray(centers, dtype=float)
-    return pts, tuple(np.ascontiguousarray(c[:, j]) for j in range(3))
+    c, d = np.asarray(centers, dtype=float), np.asarray(dims, dtype=float)
+    cuboid = np.flatnonzero(np.ptp(d, axis=1) > 1e-12 * d.max(axis=1, initial=0.0)).astype(np.int64)
+    return (pts, *(np.ascontiguousarray(c[:, j]) for j in range(3)), np.prod(d, axis=1),
+            np.ascontiguousarray(axes, dtype=float), np.ascontiguousarray(d**2 / 24.0), cuboid)
 
 
 def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0: int = 0,
@@ -232,11 +294,13 @@ def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0:
     """``-N`` of every (point, cell) pair, written to ``out[:, :, col0 : col0 + 3n]``
     (out (P, 3, m) float64, C-ordered; cell ``c`` polarized along body x, y, z in its
     columns ``col0 + 3c + (0, 1, 2)``): what :func:`interaction_tensor` gives, with the
-    far pairs of cubic cells (the dipole, nearly all pairs of a vehicle) compiled
-    (numba) and the :class:`NearPairs` (given, or found here) from their tensors."""
-    pts, cxyz = _columns(points, centers, out)
+    far pairs (nearly all pairs of a vehicle: the dipole for cubes, the second-order
+    expansion for other cuboids) compiled (numba) and the :class:`NearPairs` (given, or
+    found here) from their tensors."""
+    args = _columns(points, centers, dims, axes, out)
+    pts = args[0]
     near = near_pairs(pts, centers, dims, axes, near_ratio) if near is None else near
-    _cube_dipole_kernel(pts, *cxyz, np.prod(dims, axis=1), near.mask, out, int(col0))
+    _cell_far_kernel(*args, near.mask, out, int(col0))
     for b in range(3):
         out[near.point, :, col0 + 3 * near.cell + b] = near.minus_N[:, :, b]
 
@@ -245,13 +309,13 @@ def cell_field(points, centers, dims, axes, near_ratio: float, polarization_T, o
                near: NearPairs | None = None) -> None:
     """Add to ``out`` (P, 3, k) the field ``-N J`` at points (P, 3) of the cells polarized
     ``polarization_T`` (n, 3, k) [T, body frame]: k polarization patterns at once, split
-    between the compiled dipole and the :class:`NearPairs` as :func:`cell_field_matrix`."""
-    pts, cxyz = _columns(points, centers, out)
+    between the compiled far field and the :class:`NearPairs` as :func:`cell_field_matrix`."""
+    args = _columns(points, centers, dims, axes, out)
+    pts, n = args[0], len(args[1])
     pol = np.asarray(polarization_T, dtype=float)
-    if pol.shape != (len(cxyz[0]), 3, out.shape[2]):
-        raise ValueError(f"polarization_T must be (n, 3, k) = ({len(cxyz[0])}, 3, {out.shape[2]}), got {pol.shape}")
+    if pol.shape != (n, 3, out.shape[2]):
+        raise ValueError(f"polarization_T must be (n, 3, k) = ({n}, 3, {out.shape[2]}), got {pol.shape}")
     near = near_pairs(pts, centers, dims, axes, near_ratio) if near is None else near
-    _cube_dipole_apply_kernel(pts, *cxyz, np.prod(dims, axis=1), near.mask,
-                              np.ascontiguousarray(pol.transpose(2, 1, 0)), out)
+    _cell_far_apply_kernel(*args, near.mask, np.ascontiguousarray(pol.transpose(2, 1, 0)), out)
     if len(near.point):
         np.add.at(out, near.point, np.einsum("mij,mjk->mik", near.minus_N, pol[near.cell]))

@@ -1,0 +1,231 @@
+"""Cells of different solid parts must not overlap.
+
+Each solid is voxelized on its own grid (:func:`vehiclemag.field.discretize.solid_cells`),
+and a cell exists where its centre lies inside the part, so a cell reaches up to half a
+pitch (more along its diagonal) beyond the part's surface. Two parts closer than that
+(a wheel hub 18 mm inside its brake disc's bore, a gearbox 15 mm from the engine block, a
+rotor core 1 mm under its magnets) get cells that overlap: the overlap counts permeable
+volume twice, and a collocation point inside another part's cell couples the two far
+more strongly than the real parts are coupled. In the sedan this made the solution
+jump under refinement (a front hub's field at the windshield mount went from 2e-4 to
+9e-2 per tesla when the pitch went from 80 to 53 mm; README, mesh-refinement study).
+
+Overlaps are removed, pair by pair, after voxelization:
+
+* Cells whose axes agree up to a signed permutation (parts sharing a frame, or turned by
+  quarter turns) are trimmed: both are cut at the middle of their overlap, along the axis
+  of least penetration. They become cuboids (the cell kernel takes any rectangular
+  prism); no cell is added or lost.
+* Other pairs (a magnet turned 22.5 degrees about the rotor axis): the cell of the weaker
+  part (the smaller remanence; the iron under a magnet, not the magnet) pulls in its face
+  towards the other along the one of its axes that costs it least, by the least amount
+  that separates the two (found to 1/256 of its side). A cell that no such cut separates
+  is dropped (none in the presets).
+
+Cells only shrink, and only within an overlap, which lies within half a pitch of the two
+parts' surfaces: the cells approach the parts' volumes as the pitch falls. The volume each
+part loses is reported (:class:`OverlapReport`). A cell centre inside *another* part's mesh
+means the two meshes themselves intersect (two solids in one place), which is an input
+error, named with both parts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from vehiclemag.errors import InputError
+
+#: Overlap depth below which two cells count as touching [m].
+TOUCH_M = 1e-7
+
+
+@dataclass(frozen=True)
+class OverlapReport:
+    """What :func:`resolve_overlaps` changed: aligned pairs trimmed, cells shrunk against a
+    turned neighbour, cells dropped, and each solid part's cell volume before and after [m^3]
+    (in the order of ``names``)."""
+
+    names: tuple[str, ...]
+    trimmed_pairs: int
+    shrunk_cells: int
+    dropped_cells: int
+    volume_before_m3: tuple[float, ...]
+    volume_after_m3: tuple[float, ...]
+
+    def as_dict(self) -> dict:
+        """JSON-ready summary: the counts and, per part whose cells changed, the cell volume
+        before and after [cm^3]."""
+        changed = {n: [round(a * 1e6, 1), round(b * 1e6, 1)]
+                   for n, a, b in zip(self.names, self.volume_before_m3, self.volume_after_m3)
+                   if abs(a - b) > 1e-9 * max(a, 1e-12)}
+        return {"trimmed_pairs": self.trimmed_pairs,
+                "shrunk_cells": self.shrunk_cells,
+                "dropped_cells": self.dropped_cells, "cell_volume_before_after_cm3": changed}
+
+
+def box_overlap_depth(ci, di, ai, cj, dj, aj) -> np.ndarray:
+    """Least penetration depth [m] of pairs of boxes over the 15 separating axes (<= 0: apart).
+
+    ci, cj (m, 3) centres; di, dj (m, 3) side lengths; ai, aj (m, 3, 3) body-from-box
+    rotations (columns = box axes)."""
+    t = cj - ci
+    cand = [ai[:, :, k] for k in range(3)] + [aj[:, :, k] for k in range(3)]
+    cand += [np.cross(ai[:, :, k], aj[:, :, l]) for k in range(3) for l in range(3)]
+    depth = np.full(len(t), np.inf)
+    for axis in cand:
+        norm = np.linalg.norm(axis, axis=1)
+        ok = norm > 1e-9  # parallel edge pairs give no axis
+        u = axis / np.where(ok, norm, 1.0)[:, None]
+        ri = np.einsum("mk,mk->m", np.abs(np.einsum("mjk,mj->mk", ai, u)), di) / 2
+        rj = np.einsum("mk,mk->m", np.abs(np.einsum("mjk,mj->mk", aj, u)), dj) / 2
+        d = ri + rj - np.abs(np.einsum("mj,mj->m", t, u))
+        depth = np.where(ok, np.minimum(depth, d), depth)
+    return depth
+
+
+def overlapping_pairs(center, dims, axes, part) -> np.ndarray:
+    """(m, 2) index pairs of cells of different parts whose boxes overlap by > TOUCH_M."""
+    if len(center) < 2:
+        return np.zeros((0, 2), dtype=np.int64)
+    radius = np.linalg.norm(dims, axis=1) / 2
+    pairs = cKDTree(center).query_pairs(2 * radius.max(), output_type="ndarray")
+    if len(pairs) == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    i, j = pairs[:, 0], pairs[:, 1]
+    near = (part[i] != part[j]) & (np.linalg.norm(center[i] - center[j], axis=1) < radius[i] + radius[j])
+    pairs = pairs[near]
+    i, j = pairs[:, 0], pairs[:, 1]
+    depth = box_overlap_depth(center[i], dims[i], axes[i], center[j], dims[j], axes[j])
+    return pairs[depth > TOUCH_M]
+
+
+def _aligned(ai, aj) -> bool:
+    m = np.abs(ai.T @ aj)
+    return bool(np.allclose(m, np.round(m), atol=1e-9) and np.allclose(np.round(m).sum(axis=0), 1.0))
+
+
+def _trim_cuts(center, dims, axes, i, j):
+    """Cuts that separate the aligned cells i and j at the middle of their overlap along the
+    axis of least penetration: [(cell, axis, upper, bound)], ``bound`` the new face in the
+    cell's own coordinates (from its centre); [] if no cut leaves both a positive size."""
+    t = center[j] - center[i]
+    hi = dims[i] / 2
+    m = axes[i].T @ axes[j]  # i-from-j
+    hj = np.abs(m) @ (dims[j] / 2)  # j's half sides along i's axes
+    tl = axes[i].T @ t
+    pen = hi + hj - np.abs(tl)
+    for k in np.argsort(pen, kind="stable"):
+        if pen[k] <= TOUCH_M or tl[k] == 0.0:
+            continue
+        lo, up = max(-hi[k], tl[k] - hj[k]), min(hi[k], tl[k] + hj[k])  # overlap interval, i's frame
+        cut = (lo + up) / 2
+        kj = int(np.argmax(np.abs(m[k])))  # j's axis along i's axis k
+        sign = np.sign(m[k, kj])
+        if tl[k] > 0:  # i keeps x <= cut, j keeps x >= cut
+            if cut + hi[k] <= TOUCH_M or tl[k] + hj[k] - cut <= TOUCH_M:
+                continue
+            return [(i, k, True, cut), (j, kj, sign < 0, sign * (cut - tl[k]))]
+        if hi[k] - cut <= TOUCH_M or cut - (tl[k] - hj[k]) <= TOUCH_M:
+            continue
+        return [(i, k, False, cut), (j, kj, sign > 0, sign * (cut - tl[k]))]
+    return []
+
+
+def check_meshes_disjoint(center, part, pairs, inside, names) -> None:
+    """Raise if, for a pair of overlapping cells, a cell centre of one part lies inside the
+    other part's mesh (the two solids' meshes intersect), naming both parts."""
+    for p, q in sorted({(int(part[i]), int(part[j])) for i, j in pairs}):
+        for a, b in ((p, q), (q, p)):
+            pts = center[part == a]
+            hit = inside(b, pts)
+            if hit.any():
+                raise InputError(
+                    f"solid components {names[a]!r} and {names[b]!r} intersect: {int(hit.sum())} cell "
+                    f"centre(s) of {names[a]!r} (e.g. body point {np.round(pts[hit][0], 4).tolist()} m) "
+                    f"lie inside {names[b]!r}; two solids cannot fill the same space (move or trim a mesh)")
+
+
+def _shrink_cut(center, dims, axes, i, j, steps: int = 256):
+    """The cut of cell i that separates it from cell j (turned against it): its face towards
+    j pulled in along the one of i's axes that costs the least, by the least amount (to
+    1/steps of its side). (i, axis, upper, bound) as in :func:`_trim_cuts`, or None."""
+    t = center[j] - center[i]
+    frac = np.arange(1, steps) / steps
+    best = None
+    for k in range(3):
+        e = axes[i][:, k]
+        s = 1.0 if t @ e >= 0 else -1.0
+        cut = frac * dims[i, k]
+        c = center[i][None] - s * e[None] * (cut[:, None] / 2)
+        d = np.repeat(dims[i][None], len(frac), axis=0)
+        d[:, k] -= cut
+        depth = box_overlap_depth(c, d, np.repeat(axes[i][None], len(frac), axis=0),
+                                  np.repeat(center[j][None], len(frac), axis=0),
+                                  np.repeat(dims[j][None], len(frac), axis=0),
+                                  np.repeat(axes[j][None], len(frac), axis=0))
+        ok = np.flatnonzero(depth <= TOUCH_M)
+        if len(ok) and (best is None or frac[ok[0]] < best[0]):
+            best = (frac[ok[0]], k, s, cut[ok[0]])
+    if best is None:
+        return None
+    _f, k, s, cut = best
+    return (i, k, s > 0, s * (dims[i, k] / 2 - cut))
+
+
+def resolve_overlaps(center, dims, axes, part, strength, inside, names):
+    """Remove the overlaps between cells of different parts (see module docstring).
+
+    center, dims, axes, part : the cells (body frame) and their part index;
+    strength (n_parts,) : |J_r| of each part (the weaker part's cell gives way to a turned one);
+    inside(part_index, points (k, 3)) -> (k,) bool : the part's mesh contains the points;
+    names : part names (for messages). Returns (center, dims, axes, part, OverlapReport).
+
+    Every cut is found on the cells as voxelized and all are applied together (each face
+    moves to the innermost of its cuts), so the result does not depend on the order of the
+    cells: mirror-image parts get mirror-image cells.
+    """
+    center, dims, axes = (np.array(x, dtype=float) for x in (center, dims, axes))
+    part = np.asarray(part).copy()
+    n_parts = len(names)
+    vol_before = np.bincount(part, weights=np.prod(dims, axis=1), minlength=n_parts)
+    pairs = overlapping_pairs(center, dims, axes, part)
+    check_meshes_disjoint(center, part, pairs, inside, names)
+    lo, hi = -dims / 2, dims / 2  # faces in each cell's own coordinates
+    trimmed = 0
+    shrunk = set()
+    drop = np.zeros(len(center), dtype=bool)
+    for i, j in pairs:
+        cuts = _trim_cuts(center, dims, axes, i, j) if _aligned(axes[i], axes[j]) else []
+        if cuts:
+            trimmed += 1
+        else:
+            # the weaker part's cell (smaller remanence; then the larger cell) gives way
+            key_i = (strength[part[i]], -np.prod(dims[i]))
+            key_j = (strength[part[j]], -np.prod(dims[j]))
+            weak, other = (j, i) if key_j < key_i else (i, j)
+            cut = _shrink_cut(center, dims, axes, weak, other)
+            if cut is None:
+                drop[weak] = True
+                continue
+            cuts = [cut]
+            shrunk.add(int(weak))
+        for cell, k, upper, bound in cuts:
+            if upper:
+                hi[cell, k] = min(hi[cell, k], bound)
+            else:
+                lo[cell, k] = max(lo[cell, k], bound)
+    drop |= np.any(hi - lo <= TOUCH_M, axis=1)
+    center = center + np.einsum("nij,nj->ni", axes, (lo + hi) / 2)
+    dims = hi - lo
+    keep = ~drop
+    center, dims, axes, part = center[keep], dims[keep], axes[keep], part[keep]
+    left = overlapping_pairs(center, dims, axes, part)
+    if len(left):  # cannot happen: each pair's cut separates it, and cuts only shrink cells
+        raise RuntimeError(f"{len(left)} overlapping cell pairs left after resolution")
+    vol_after = np.bincount(part, weights=np.prod(dims, axis=1), minlength=n_parts)
+    report = OverlapReport(tuple(names), trimmed, len(shrunk), int(drop.sum()),
+                           tuple(map(float, vol_before)), tuple(map(float, vol_after)))
+    return center, dims, axes, part, report
