@@ -7,7 +7,8 @@ finer by about 2/3 (the study's "next finer" levels):
 * ``fine_shell``: every shell triangle's longest edge 0.30 -> 0.20 m;
 * ``fine_mounts``: the grading near the mounts 0.7x finer (grade and its floor);
 * ``fine_magnets``: the graded split near magnets 0.7x finer;
-* ``fine_solid``: solid pitch / 1.5 (and the pitch of the iron next to magnets);
+* ``fine_solid``: solid pitch / 1.5 (and the pitches of the iron next to magnets and of
+  weakly magnetic solids);
 * ``fine_near_mounts``: sheets within 0.8 m of any mount split to <= 0.15 m.
 
 It reports W and b at every named mount for each, and the change from the default to
@@ -52,7 +53,8 @@ def main() -> None:
                                mount_min_edge_m=base.mount_min_edge_m * 0.7),
         "fine_magnets": replace(base, contact_grade=base.contact_grade * 0.7),
         "fine_solid": replace(base, solid_pitch_m=base.solid_pitch_m / 1.5,
-                              magnet_iron_pitch_m=base.magnet_iron_pitch_m / 1.5),
+                              magnet_iron_pitch_m=base.magnet_iron_pitch_m / 1.5,
+                              weak_solid_pitch_m=base.weak_solid_pitch_m / 1.5),
         "fine_near_mounts": replace(base, focus_points_m=focus, focus_radius_m=0.8, focus_edge_m=0.15),
     }
     if args.levels:

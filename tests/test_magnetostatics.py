@@ -239,3 +239,17 @@ def test_iron_in_a_magnets_field_gets_its_own_finer_grid():
     # above the threshold's reach the core keeps the ordinary grid
     model = discretize(vehicle(parts), replace(disc, magnet_iron_field_T=1.0))
     assert int((model.cells.component == model.component_names.index("core")).sum()) == 4 * 4 * 2
+
+
+def test_weakly_magnetic_solid_gets_the_weak_pitch():
+    """A solid with mu_r < 10 and no remanence (a battery's cell-can array) is voxelized at
+    ``weak_solid_pitch_m``, a permeable one at ``solid_pitch_m``; each grid tiles the part's
+    bounding box (0.32 x 0.32 x 0.08 m: 2 x 2 x 1 cells of 0.16 m, 8 x 8 x 2 of 0.04 m)."""
+    box = trimesh.creation.box(extents=(0.32, 0.32, 0.08))
+    parts = [component("cells", box, mu_r=3.0), component("steel", box, mu_r=300.0, position=(1.0, 0.0, 0.0))]
+    model = discretize(vehicle(parts), Discretization(solid_pitch_m=0.04, weak_solid_pitch_m=0.16, min_solid_cells=1,
+                                                      contact_levels=0))
+    ce, names = model.cells, model.component_names
+    weak, steel = ce.component == names.index("cells"), ce.component == names.index("steel")
+    assert weak.sum() == 4 and np.allclose(ce.dims_m[weak], [0.16, 0.16, 0.08])
+    assert steel.sum() == 8 * 8 * 2 and np.allclose(ce.dims_m[steel], 0.04)

@@ -63,6 +63,10 @@ class Discretization:
         from the magnets see 2 mT). On the 0.08 m grid the EV's 44 mm-wall stator came
         out as 16 cubes of twice its volume, and its induced moment, ~0 by the symmetry of
         the 8 alternating poles, was tens of A m^2 and moved with the pitch (README).
+    weak_solid_pitch_m : voxel pitch [m] of weakly magnetic solids (mu_r < 10, no
+        remanence: the EV's cell-can array, mu_r 2.2-5.2), whose induced polarization is
+        smooth: at 0.16 m instead of 0.08 m the EV's W at its mounts changed by < 1e-4 and
+        b by 0.001 uT, with 2,124 unknowns fewer (README).
     contact_levels, contact_m : where a sheet and a permeable solid (mu_r >= 10)
         come closer than ``contact_m`` [m] (parts bolted together: a gearbox by a
         rail, a hub in a rim), the sheet triangles there are split (1 -> 4) and the
@@ -91,6 +95,7 @@ class Discretization:
     contact_min_edge_m: float = 0.025
     contact_field_T: float = 3e-4
     magnet_iron_pitch_m: float = 0.02
+    weak_solid_pitch_m: float = 0.16
     magnet_iron_field_T: float = 0.01
     mount_grade: float = 0.7
     mount_min_edge_m: float = 0.05
@@ -99,7 +104,7 @@ class Discretization:
     focus_edge_m: float = 0.0
 
     def __post_init__(self):
-        for name in ("shell_edge_m", "solid_pitch_m", "magnet_iron_pitch_m", "near_ratio"):
+        for name in ("shell_edge_m", "solid_pitch_m", "magnet_iron_pitch_m", "weak_solid_pitch_m", "near_ratio"):
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise InputError(f"Discretization.{name} must be > 0, got {v!r}")
@@ -483,7 +488,9 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
                                 np.broadcast_to(jr, (n, 3)), np.full(n, idx)))
         else:
             solids.append((idx, comp, chi, jr))
-            raw.append(solid_cells(comp, disc.solid_pitch_m, disc.min_solid_cells))
+            weak = np.max(comp.material.susceptibility) < 9.0 and np.linalg.norm(jr) < 0.05
+            raw.append(solid_cells(comp, disc.weak_solid_pitch_m if weak else disc.solid_pitch_m,
+                                   disc.min_solid_cells))
     if solids:
         magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
                    for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
