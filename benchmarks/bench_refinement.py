@@ -73,7 +73,8 @@ def main() -> None:
             "discretization": disc.as_dict(),
             "elements": sol.model.n_elements,
             "unknowns": sol.model.n_dof,
-            "seconds": round(time.perf_counter() - t0, 1),
+            "seconds": round(time.perf_counter() - t0, 1),  # wall time of this run (a cache hit is ~0)
+            "solve_seconds": round(sol.solve_seconds, 1),  # of the solve itself, when it was computed
             "hard_iron_uT": {m: np.round(r.hard_iron_T[i] * 1e6, 3).tolist() for i, m in enumerate(mounts)},
             "soft_iron": {m: np.round(r.soft_iron[i], 5).tolist() for i, m in enumerate(mounts)},
         }

@@ -49,13 +49,17 @@ def test_permeable_sphere_converges_to_analytic(mu_r, tol_finest):
     B = 3 mu_r/(mu_r+2) B0, outside a dipole of moment m = 4 pi a^3 (mu_r-1)/(mu_r+2) H0.
 
     Point-matched cubes on a staircase sphere converge slowly and not monotonically
-    (the cell volume itself oscillates by +-5 % with the pitch). Measured moment errors
-    at pitch 50/35/25/18 mm: chi = 10: +0.1/-4.8/+8.4/+3.8 %; chi = 1000:
-    +5.5/+1.2/+13/+7.9 %. The test asks that the error *per unit of cell volume*
-    (which removes the staircase volume error) is below ``tol_finest`` at 720 cells,
+    (the cell volume itself oscillates with the pitch: 0.955/1.203/1.044/1.008 of the
+    sphere's). Measured moment errors with ``solid_pitch_m`` 50/35/25/18 mm (cubes of
+    50/33/25/17 mm tiling the bounding box; 32/136/280/912 cells): chi = 10:
+    +0.1/+25/+8.4/+3.8 %; chi = 1000: +5.5/+31/+13/+7.4 %; per unit of cell volume
+    4.8/4.1/3.8/3.0 % and 10.5/9.0/8.4/6.6 %, falling with the pitch. The test asks that
+    the error *per unit of cell volume* (which removes the staircase volume error) is
+    below ``tol_finest`` at 912 cells,
     and that the inside field from the mean polarization, B_in = mu_r/chi <J>, is
     within the same tolerance. (The collocated field in one central cell is far worse,
-    14 % at chi = 10: a known weakness of point matching that the README states.)"""
+    11 % at chi = 10 in a cell next to the centre at 912 cells, 14 % on the earlier grid: a
+    known weakness of point matching that the README states.)"""
     a = 0.1
     B0 = np.array([0.0, 0.0, 1.0])
     V = 4 / 3 * np.pi * a**3
