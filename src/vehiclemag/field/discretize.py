@@ -443,6 +443,47 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
     return sheet_parts, cell_parts
 
 
+def solid_cell_parts(solids, disc: Discretization):
+    """The cells of the solid parts, ``solids`` = [(part index, component, chi_body, J_r body)]:
+    each voxelized on its grid (weakly magnetic solids at ``weak_solid_pitch_m``, iron in the
+    magnets' field at ``magnet_iron_pitch_m``, the rest at ``solid_pitch_m``), the overlaps
+    between parts cut apart (:func:`resolve_overlaps`), the remanence scaled so each part's
+    remanent moment is exact. Returns (cell parts, :class:`OverlapReport`)."""
+    raw = []
+    for _idx, comp, _chi, jr in solids:
+        weak = np.max(comp.material.susceptibility) < 9.0 and np.linalg.norm(jr) < 0.05
+        raw.append(solid_cells(comp, disc.weak_solid_pitch_m if weak else disc.solid_pitch_m,
+                               disc.min_solid_cells))
+    magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
+               for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
+    if magnets:
+        magnets = (np.concatenate([m[0] for m in magnets]), np.concatenate([m[1] for m in magnets]))
+        for k, (_idx, comp, chi, jr) in enumerate(solids):
+            if (np.trace(chi) / 3 >= 9.0 and np.linalg.norm(jr) < 0.05
+                    and magnet_field_T(raw[k][0], magnets).max() >= disc.magnet_iron_field_T):
+                # iron the magnets' flux closes through, on its own finer grid
+                raw[k] = solid_cells(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),
+                                     disc.min_solid_cells)
+    c, d, a, part, report = resolve_overlaps(
+        np.concatenate([r[0] for r in raw]), np.concatenate([r[1] for r in raw]),
+        np.concatenate([r[2] for r in raw]),
+        np.concatenate([np.full(len(r[0]), k) for k, r in enumerate(raw)]),
+        np.array([np.linalg.norm(s[3]) for s in solids]),
+        lambda k, pts: contains_body(solids[k][1], pts), [s[1].name for s in solids])
+    cell_parts = []
+    for k, (idx, comp, chi, jr) in enumerate(solids):
+        sel = part == k
+        n = int(sel.sum())
+        if n == 0:
+            raise InputError(f"component {comp.name!r}: no cell left after removing its overlaps "
+                             "with neighbouring solids (refine Discretization.solid_pitch_m)")
+        # remanence scaled so the remanent moment is exact: mesh volume / cell volume
+        fill = comp.volume_m3 / float(np.prod(d[sel], axis=1).sum())
+        cell_parts.append((c[sel], d[sel], a[sel], np.broadcast_to(chi, (n, 3, 3)),
+                           np.broadcast_to(jr * fill, (n, 3)), np.full(n, idx)))
+    return cell_parts, report
+
+
 @dataclass(frozen=True)
 class Model:
     """The discretized vehicle: sheet triangles (shells) and rectangular cells (solids);
@@ -471,10 +512,9 @@ def _empty_cells(names):
 def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Model:
     """Sheets and cells of every magnetic component (non-magnetic parts get none)."""
     names = []
-    sheet_parts, cell_parts = [], []
+    sheet_parts = []
     mounts_m = np.array([m.position_body_m for m in vehicle.mounts.values()]).reshape(-1, 3)
     solids = []  # (part index, component, chi, jr) of the solid parts, cells resolved together
-    raw = []
     for comp in vehicle.magnetic_components:
         idx = len(names)
         names.append(comp.name)
@@ -488,38 +528,7 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
                                 np.broadcast_to(jr, (n, 3)), np.full(n, idx)))
         else:
             solids.append((idx, comp, chi, jr))
-            weak = np.max(comp.material.susceptibility) < 9.0 and np.linalg.norm(jr) < 0.05
-            raw.append(solid_cells(comp, disc.weak_solid_pitch_m if weak else disc.solid_pitch_m,
-                                   disc.min_solid_cells))
-    if solids:
-        magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
-                   for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
-        if magnets:
-            magnets = (np.concatenate([m[0] for m in magnets]), np.concatenate([m[1] for m in magnets]))
-            for k, (_idx, comp, chi, jr) in enumerate(solids):
-                if (np.trace(chi) / 3 >= 9.0 and np.linalg.norm(jr) < 0.05
-                        and magnet_field_T(raw[k][0], magnets).max() >= disc.magnet_iron_field_T):
-                    # iron the magnets' flux closes through, on its own finer grid
-                    raw[k] = solid_cells(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),
-                                         disc.min_solid_cells)
-        c, d, a, part, report = resolve_overlaps(
-            np.concatenate([r[0] for r in raw]), np.concatenate([r[1] for r in raw]),
-            np.concatenate([r[2] for r in raw]),
-            np.concatenate([np.full(len(r[0]), k) for k, r in enumerate(raw)]),
-            np.array([np.linalg.norm(s[3]) for s in solids]),
-            lambda k, pts: contains_body(solids[k][1], pts), [s[1].name for s in solids])
-        for k, (idx, comp, chi, jr) in enumerate(solids):
-            sel = part == k
-            n = int(sel.sum())
-            if n == 0:
-                raise InputError(f"component {comp.name!r}: no cell left after removing its overlaps "
-                                 "with neighbouring solids (refine Discretization.solid_pitch_m)")
-            # remanence scaled so the remanent moment is exact: mesh volume / cell volume
-            fill = comp.volume_m3 / float(np.prod(d[sel], axis=1).sum())
-            cell_parts.append((c[sel], d[sel], a[sel], np.broadcast_to(chi, (n, 3, 3)),
-                               np.broadcast_to(jr * fill, (n, 3)), np.full(n, idx)))
-    else:
-        report = None
+    cell_parts, report = solid_cell_parts(solids, disc) if solids else ([], None)
     if not names:
         raise InputError(f"vehicle {vehicle.name!r} has no magnetic component")
     names = tuple(names)
