@@ -189,11 +189,12 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     (80/30 x 13 mm, J_r = 0.39 T, 17 A m^2) 4 cm above a 1.0 x 0.6 m, 0.7 mm, mu_r = 300
     panel meshed as the presets are (0.2 m cells, 0.28 m hypotenuses); b at five points
     0.6-1 m away. No closed form exists for a finite panel; the reference is the graded
-    split at grade 0.25 (3,060 triangles; 0.12 % from grade 0.18 at 6,672 triangles).
+    split at grade 0.25 (3,066 triangles; 0.13 % from grade 0.18 at 6,900 triangles).
     Measured max |b - b_ref| / |b_ref| at grades 1.0 / 0.7 / 0.5 / 0.35 without relaxation:
-    1.95 / 0.86 / 0.47 / 0.19 % (201 / 453 / 765 / 1,785 triangles: the error falls about
+    1.95 / 0.90 / 0.43 / 0.15 % (201 / 441 / 759 / 1,815 triangles: the error falls about
     as grade^1.5-2); the default (grade 0.7, relaxed where the magnet's field is below
-    0.3 mT, 384 triangles) 2.06 %: the relaxation gives back the gain on this large flat
+    0.3 mT, 378 triangles) 1.97 % (version 0.2.0: the ring is one layer of cells exactly as
+    thick as the magnet; at 0.1.0, one layer of 19 mm cubes: 0.86 / 0.47 / 0.19 %, 2.06 %): the relaxation gives back the gain on this large flat
     panel (the hatchback's front door with its neighbours gains 4x, README). Asserts: the
     default within 3 %, and the error falls from grade 1.0 to 0.7 to 0.35 (no relaxation)
     to below 0.5 %."""
