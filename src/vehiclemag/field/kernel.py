@@ -16,7 +16,9 @@ magpylib-material-response (field of the source cell at the observer's centre).
   ``N = -V/(4 pi) [d_i d_j (1/r) + sum_k w_k d_i d_j d_k d_k (1/r)] + O((a/r)^4)``,
   ``w_k = a_k^2 / 24``, with the fourth derivative of ``1/r`` in closed form
   (``105 x_i x_j x_k x_l / r^9 - 15 (6 delta-x-x terms) / r^7 + 3 (3 delta-delta
-  terms) / r^5``). It vanishes for a cube (``1/r`` is harmonic), as it must.
+  terms) / r^5``). It vanishes for a cube (``1/r`` is harmonic), as it must. The
+  compiled kernels contract that derivative with ``Q = sum_k w_k a_k a_k^T`` (``a_k``
+  the cell's axes) in the body frame, so a pair needs no rotation.
 
 ``tests/test_kernel.py`` checks the expansion against the exact form at the
 switch distance: relative error below 1e-3 at the default ratio 4 (measured
@@ -127,41 +129,40 @@ def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
 
 
 @numba.njit(nogil=True, cache=True, error_model="numpy", inline="always")
-def _minus_far_N(x, y, z, A, w, volume, m):  # pragma: no cover - compiled
-    # -N of the second-order expansion (far_tensor) of a cuboid with axes A (columns),
-    # w = dims^2 / 24, at displacement (x, y, z) in the body frame, written to m (3, 3)
-    lx = A[0, 0] * x + A[1, 0] * y + A[2, 0] * z
-    ly = A[0, 1] * x + A[1, 1] * y + A[2, 1] * z
-    lz = A[0, 2] * x + A[1, 2] * y + A[2, 2] * z
-    loc = (lx, ly, lz)
-    r2 = lx * lx + ly * ly + lz * lz
-    ir = 1.0 / np.sqrt(r2)
-    ir2 = ir * ir
-    ir5 = ir2 * ir2 * ir
+def _minus_far_N(x, y, z, q, volume, m):  # pragma: no cover - compiled
+    # -N of the second-order expansion (far_tensor) of a cuboid at displacement (x, y, z),
+    # body frame, written to m (3, 3). The correction sum_k w_k d_k d_k d_i d_j (1/r) over
+    # the cell's axes a_k (w_k = a_k^2 / 24) is the contraction of the fourth derivative of
+    # 1/r with Q = sum_k w_k a_k a_k^T (q = its entries xx, yy, zz, xy, xz, yz): the same
+    # terms as far_tensor's local-frame form, with no rotation per pair.
+    qx = q[0] * x + q[3] * y + q[4] * z
+    qy = q[3] * x + q[1] * y + q[5] * z
+    qz = q[4] * x + q[5] * y + q[2] * z
+    r2 = x * x + y * y + z * z
+    ir2 = 1.0 / r2
+    ir5 = ir2 * ir2 / np.sqrt(r2)
     ir7 = ir5 * ir2
     ir9 = ir7 * ir2
-    s1 = w[0] * lx * lx + w[1] * ly * ly + w[2] * lz * lz
-    w_tot = w[0] + w[1] + w[2]
-    c = volume / (4.0 * np.pi)  # -N_local = c (hess + corr)
-    nl = np.empty((3, 3))
+    s1 = x * qx + y * qy + z * qz
+    tr = q[0] + q[1] + q[2]
+    c = volume / (4.0 * np.pi)  # -N = c (hess + corr)
+    f_xx = 3.0 * ir5 + 105.0 * s1 * ir9 - 15.0 * tr * ir7  # coefficient of x_i x_j
+    f_d = -r2 * ir5 - 15.0 * s1 * ir7 + 3.0 * tr * ir5  # of delta_ij
+    g = -30.0 * ir7  # of x_i (Qx)_j + x_j (Qx)_i
+    h = 6.0 * ir5  # of Q_ij
+    xs = (x, y, z)
+    qs = (qx, qy, qz)
     for i in range(3):
-        for j in range(3):
-            xx = loc[i] * loc[j]
-            v = (3.0 * xx) * ir5 + 105.0 * xx * s1 * ir9 - 15.0 * (2.0 * (w[i] + w[j]) + w_tot) * xx * ir7
+        for j in range(i, 3):
+            qij = q[i] if i == j else q[i + j + 2]  # (0, 1) -> xy, (0, 2) -> xz, (1, 2) -> yz
+            v = f_xx * xs[i] * xs[j] + g * (xs[i] * qs[j] + xs[j] * qs[i]) + h * qij
             if i == j:
-                v += -r2 * ir5 - 15.0 * s1 * ir7 + 3.0 * (w_tot + 2.0 * w[i]) * ir5
-            nl[i, j] = c * v
-    for i in range(3):
-        for j in range(3):
-            acc = 0.0
-            for k in range(3):
-                for l in range(3):
-                    acc += A[i, k] * nl[k, l] * A[j, l]
-            m[i, j] = acc
+                v += f_d
+            m[i, j] = m[j, i] = c * v
 
 
 @numba.njit(nogil=True, cache=True, error_model="numpy")
-def _cell_far_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, out, col0):  # pragma: no cover - compiled
+def _cell_far_kernel(points, cx, cy, cz, volume, q, cuboid, near, out, col0):  # pragma: no cover - compiled
     # far pairs: the dipole for cubes, the second-order expansion for the cuboids (indices ``cuboid``)
     c4pi = 1.0 / (4.0 * np.pi)
     m = np.empty((3, 3))
@@ -188,7 +189,7 @@ def _cell_far_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, out, col
         for c in cuboid:
             if near[i, c]:
                 continue
-            _minus_far_N(px - cx[c], py - cy[c], pz - cz[c], axes[c], w[c], volume[c], m)
+            _minus_far_N(px - cx[c], py - cy[c], pz - cz[c], q[c], volume[c], m)
             k = col0 + 3 * c
             for a in range(3):
                 for b in range(3):
@@ -196,7 +197,7 @@ def _cell_far_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, out, col
 
 
 @numba.njit(nogil=True, cache=True, error_model="numpy", fastmath={"reassoc", "contract"})
-def _cell_far_apply_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, pol_t, out):  # pragma: no cover - compiled
+def _cell_far_apply_kernel(points, cx, cy, cz, volume, q, cuboid, near, pol_t, out):  # pragma: no cover - compiled
     # pol_t (k, 3, n): polarization patterns, cells contiguous; sums over cells in any
     # order (reassoc, FMA; no approximate arithmetic), so the loops vectorize
     c4pi = 1.0 / (4.0 * np.pi)
@@ -229,7 +230,7 @@ def _cell_far_apply_kernel(points, cx, cy, cz, volume, axes, w, cuboid, near, po
         for c in cuboid:
             if near[i, c]:
                 continue
-            _minus_far_N(x[c], y[c], z[c], axes[c], w[c], volume[c], m)
+            _minus_far_N(x[c], y[c], z[c], q[c], volume[c], m)
             for k in range(pol_t.shape[0]):
                 jx, jy, jz = pol_t[k, 0, c], pol_t[k, 1, c], pol_t[k, 2, c]
                 out[i, 0, k] += m[0, 0] * jx + m[0, 1] * jy + m[0, 2] * jz
@@ -279,14 +280,17 @@ def check_out(out, n_points: int) -> None:
 
 
 def _columns(points, centers, dims, axes, out):
-    """The kernels' arguments: points, centre columns, volumes, axes, w = dims^2 / 24 and
-    the indices of the non-cubic cells."""
+    """The kernels' arguments: points, centre columns, volumes, the second-moment tensors
+    ``Q = sum_k (a_k^2 / 24) e_k e_k^T`` (entries xx, yy, zz, xy, xz, yz; e_k the cell's
+    axes) and the indices of the non-cubic cells."""
     pts = np.ascontiguousarray(np.atleast_2d(points), dtype=float)
     check_out(out, len(pts))
     c, d = np.asarray(centers, dtype=float), np.asarray(dims, dtype=float)
+    A = np.asarray(axes, dtype=float)
+    Q = np.einsum("nik,nk,njk->nij", A, d**2 / 24.0, A)
+    q = np.ascontiguousarray(np.stack([Q[:, 0, 0], Q[:, 1, 1], Q[:, 2, 2], Q[:, 0, 1], Q[:, 0, 2], Q[:, 1, 2]], axis=1))
     cuboid = np.flatnonzero(np.ptp(d, axis=1) > 1e-12 * d.max(axis=1, initial=0.0)).astype(np.int64)
-    return (pts, *(np.ascontiguousarray(c[:, j]) for j in range(3)), np.prod(d, axis=1),
-            np.ascontiguousarray(axes, dtype=float), np.ascontiguousarray(d**2 / 24.0), cuboid)
+    return (pts, *(np.ascontiguousarray(c[:, j]) for j in range(3)), np.prod(d, axis=1), q, cuboid)
 
 
 def cell_field_matrix(points, centers, dims, axes, near_ratio: float, out, col0: int = 0,
