@@ -9,7 +9,9 @@ finer by about 2/3 (the study's "next finer" levels):
 * ``fine_magnets``: the graded split near magnets 0.7x finer;
 * ``fine_solid``: solid pitch / 1.5 (and the pitches of the iron next to magnets and of
   weakly magnetic solids);
-* ``fine_near_mounts``: sheets within 0.8 m of any mount split to <= 0.15 m.
+* ``fine_near_mounts``: sheets within 0.8 m of any mount split to <= 0.15 m;
+* ``fine_weak_solid`` (presets with weakly magnetic solids): those at the ordinary pitch,
+  half theirs.
 
 It reports W and b at every named mount for each, and the change from the default to
 each finer level: max |dW_ij| (W is dimensionless, ~identity), |db| [uT] and
@@ -29,7 +31,7 @@ import time
 import numpy as np
 from dataclasses import replace
 
-from vehiclemag.field.discretize import Discretization
+from vehiclemag.field.discretize import Discretization, is_weak_solid
 from vehiclemag.field.response import response_from_solution, vehicle_solution
 from vehiclemag.vehicle import resolve_vehicle
 
@@ -57,6 +59,9 @@ def main() -> None:
                               weak_solid_pitch_m=base.weak_solid_pitch_m / 1.5),
         "fine_near_mounts": replace(base, focus_points_m=focus, focus_radius_m=0.8, focus_edge_m=0.15),
     }
+    if any(is_weak_solid(c) for c in veh.magnetic_components):
+        # weakly magnetic solids (the EV's cell-can block) at the ordinary pitch, half theirs
+        levels["fine_weak_solid"] = replace(base, weak_solid_pitch_m=base.solid_pitch_m)
     if args.levels:
         unknown = set(args.levels) - set(levels)
         if unknown:

@@ -443,17 +443,21 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
     return sheet_parts, cell_parts
 
 
+def is_weak_solid(component: Component) -> bool:
+    """A weakly magnetic solid (every mu_r < 10, |J_r| < 0.05 T: a cell-can array), voxelized at
+    ``Discretization.weak_solid_pitch_m``."""
+    return (component.kind == "solid" and float(np.max(component.material.susceptibility)) < 9.0
+            and float(np.linalg.norm(component.material.remanence_T)) < 0.05)
+
+
 def solid_cell_parts(solids, disc: Discretization):
     """The cells of the solid parts, ``solids`` = [(part index, component, chi_body, J_r body)]:
     each voxelized on its grid (weakly magnetic solids at ``weak_solid_pitch_m``, iron in the
     magnets' field at ``magnet_iron_pitch_m``, the rest at ``solid_pitch_m``), the overlaps
     between parts cut apart (:func:`resolve_overlaps`), the remanence scaled so each part's
     remanent moment is exact. Returns (cell parts, :class:`OverlapReport`)."""
-    raw = []
-    for _idx, comp, _chi, jr in solids:
-        weak = np.max(comp.material.susceptibility) < 9.0 and np.linalg.norm(jr) < 0.05
-        raw.append(solid_cells(comp, disc.weak_solid_pitch_m if weak else disc.solid_pitch_m,
-                               disc.min_solid_cells))
+    raw = [solid_cells(comp, disc.weak_solid_pitch_m if is_weak_solid(comp) else disc.solid_pitch_m,
+                       disc.min_solid_cells) for _idx, comp, _chi, _jr in solids]
     magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
                for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
     if magnets:
