@@ -244,6 +244,14 @@ def test_iron_in_a_magnets_field_gets_its_own_finer_grid():
     # above the threshold's reach the core keeps the ordinary grid
     model = discretize(vehicle(parts), replace(disc, magnet_iron_field_T=1.0))
     assert int((model.cells.component == model.component_names.index("core")).sum()) == 4 * 4 * 2
+    # a sheet 2 cm under both cores: the contact split refines the far core's cells near it,
+    # not the core on its own grid (a partial split would break the symmetry of its grid)
+    panel = component("floor", _flat_panel(1.6, 0.4, 8, 2), kind="shell", mu_r=300.0, thickness_m=0.0008,
+                      position=(0.3, -0.2, -0.06))
+    model = discretize(vehicle(parts + [panel]), replace(disc, contact_levels=1))
+    count = {n: int((model.cells.component == model.component_names.index(n)).sum()) for n in ("core", "far_core")}
+    assert count["core"] == 8 * 8 * 4
+    assert count["far_core"] > 4 * 4 * 2
 
 
 def test_weakly_magnetic_solid_gets_the_weak_pitch():

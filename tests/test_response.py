@@ -9,6 +9,7 @@ from tests._vehicles import circuit, component, vehicle
 from vehiclemag import cache
 from vehiclemag.errors import InputError
 from vehiclemag.field.discretize import Discretization, discretize
+from vehiclemag.field import response as response_module
 from vehiclemag.field.response import mount_response, vehicle_solution
 from vehiclemag.field.solver import solve_excitation, total_field
 
@@ -76,6 +77,23 @@ def test_point_inside_a_part_is_refused(small_vehicle):
         mount_response(small_vehicle, [p], use_cache=False)
 
 
+def test_cache_key_follows_the_physics_source(small_vehicle, tmp_path, monkeypatch):
+    """A solution cached by other magnetostatics code (another hash of vehiclemag.field's
+    source) is not served: the key changes and the vehicle is solved again."""
+    monkeypatch.setenv("VEHICLEMAG_CACHE", str(tmp_path))
+    disc = Discretization(shell_edge_m=0.2, solid_pitch_m=0.06)
+    vehicle_solution(small_vehicle, disc)
+    key = response_module._solution_key(small_vehicle, disc)
+    assert cache.load("solution", key) is not None
+    assert len(response_module.physics_source_hash()) == 64
+    monkeypatch.setattr(response_module, "physics_source_hash", lambda: "0" * 64)
+    other = response_module._solution_key(small_vehicle, disc)
+    assert other != key and cache.load("solution", other) is None
+    vehicle_solution(small_vehicle, disc)
+    assert cache.load("solution", other) is not None
+    assert len(list(tmp_path.glob("solution-*.npz"))) == 2
+
+
 def test_cache_hit_corrupt_and_stale(small_vehicle, tmp_path, monkeypatch):
     """A valid entry is reused; a corrupt file or a wrong key is detected and recomputed."""
     monkeypatch.setenv("VEHICLEMAG_CACHE", str(tmp_path))
@@ -88,7 +106,7 @@ def test_cache_hit_corrupt_and_stale(small_vehicle, tmp_path, monkeypatch):
     # corrupt: truncate the file -> miss -> recomputed and rewritten
     data = files[0].read_bytes()
     files[0].write_bytes(data[: len(data) // 2])
-    key = cache.make_key("solution", small_vehicle.content_hash, disc.as_dict())
+    key = response_module._solution_key(small_vehicle, disc)
     assert cache.load("solution", key) is None
     recomputed = vehicle_solution(small_vehicle, disc)
     np.testing.assert_allclose(recomputed.x, first.x, rtol=1e-12)

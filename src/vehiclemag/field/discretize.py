@@ -397,8 +397,11 @@ def magnet_cells(cell_parts):
     return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
 
 
-def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
-    """Split sheet triangles near solid cells, and solid cubes near sheets (see Discretization)."""
+def refine_contacts(sheet_parts, cell_parts, disc: Discretization, own_grid=frozenset()):
+    """Split sheet triangles near solid cells, and solid cubes near sheets (see Discretization);
+    the cells of the parts in ``own_grid`` (iron on the magnet-iron grid) are not split: split
+    only where they come near a sheet, they would lose the symmetry of the magnets around
+    them (the EV's stator, split near the floor, moved b at the cup holder by 0.26 uT)."""
     def centers(select):
         parts = [p[0] for p in cell_parts if select(p)]
         return np.concatenate(parts) if parts else np.zeros((0, 3))
@@ -433,7 +436,7 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization):
         for c, d, a, chi, jr, idx in cell_parts:
             permeable = np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
             reach = disc.contact_m + d.max(axis=1) / 2
-            near = (_distance_to_points(c, probe) < reach) & permeable
+            near = (_distance_to_points(c, probe) < reach) & permeable & (idx[0] not in own_grid)
             if near.any():
                 c, d, a = _split_cubes(c, d, a, near)
             n = len(c)
@@ -455,19 +458,22 @@ def solid_cell_parts(solids, disc: Discretization):
     each voxelized on its grid (weakly magnetic solids at ``weak_solid_pitch_m``, iron in the
     magnets' field at ``magnet_iron_pitch_m``, the rest at ``solid_pitch_m``), the overlaps
     between parts cut apart (:func:`resolve_overlaps`), the remanence scaled so each part's
-    remanent moment is exact. Returns (cell parts, :class:`OverlapReport`)."""
+    remanent moment is exact. Returns (cell parts, :class:`OverlapReport`, the part indices
+    on the magnet-iron grid)."""
     raw = [solid_cells(comp, disc.weak_solid_pitch_m if is_weak_solid(comp) else disc.solid_pitch_m,
                        disc.min_solid_cells) for _idx, comp, _chi, _jr in solids]
     magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
                for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
+    own_grid = set()
     if magnets:
         magnets = (np.concatenate([m[0] for m in magnets]), np.concatenate([m[1] for m in magnets]))
-        for k, (_idx, comp, chi, jr) in enumerate(solids):
+        for k, (idx, comp, chi, jr) in enumerate(solids):
             if (np.trace(chi) / 3 >= 9.0 and np.linalg.norm(jr) < 0.05
                     and magnet_field_T(raw[k][0], magnets).max() >= disc.magnet_iron_field_T):
                 # iron the magnets' flux closes through, on its own finer grid
                 raw[k] = solid_cells(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),
                                      disc.min_solid_cells)
+                own_grid.add(idx)
     c, d, a, part, report = resolve_overlaps(
         np.concatenate([r[0] for r in raw]), np.concatenate([r[1] for r in raw]),
         np.concatenate([r[2] for r in raw]),
@@ -485,7 +491,7 @@ def solid_cell_parts(solids, disc: Discretization):
         fill = comp.volume_m3 / float(np.prod(d[sel], axis=1).sum())
         cell_parts.append((c[sel], d[sel], a[sel], np.broadcast_to(chi, (n, 3, 3)),
                            np.broadcast_to(jr * fill, (n, 3)), np.full(n, idx)))
-    return cell_parts, report
+    return cell_parts, report, frozenset(own_grid)
 
 
 @dataclass(frozen=True)
@@ -532,11 +538,11 @@ def discretize(vehicle: Vehicle, disc: Discretization = Discretization()) -> Mod
                                 np.broadcast_to(jr, (n, 3)), np.full(n, idx)))
         else:
             solids.append((idx, comp, chi, jr))
-    cell_parts, report = solid_cell_parts(solids, disc) if solids else ([], None)
+    cell_parts, report, own_grid = solid_cell_parts(solids, disc) if solids else ([], None, frozenset())
     if not names:
         raise InputError(f"vehicle {vehicle.name!r} has no magnetic component")
     names = tuple(names)
-    sheet_parts, cell_parts = refine_contacts(sheet_parts, cell_parts, disc)
+    sheet_parts, cell_parts = refine_contacts(sheet_parts, cell_parts, disc, own_grid)
     if sheet_parts:
         offsets = np.cumsum([0] + [len(p[0]) for p in sheet_parts[:-1]])
         faces = np.concatenate([p[1] + o for p, o in zip(sheet_parts, offsets)])

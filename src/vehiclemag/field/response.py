@@ -11,7 +11,10 @@ vehicle soft/hard-iron parameters that calibrators are scored against.
 
 from __future__ import annotations
 
+import functools
+import hashlib
 from dataclasses import dataclass
+from pathlib import Path
 
 import numba
 import numpy as np
@@ -145,8 +148,25 @@ def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = 1
 # --------------------------------------------------------------------------- caching
 
 
+@functools.lru_cache(maxsize=1)
+def physics_source_hash() -> str:
+    """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
+    and the materials): part of every solution and response cache key, so a change to the
+    discretization or the solver never serves a result computed by the old code (the
+    package version alone missed such changes between releases)."""
+    import vehiclemag.materials
+    from vehiclemag import field
+
+    h = hashlib.sha256()
+    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [Path(vehiclemag.materials.__file__)]
+    for path in paths:
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
 def _solution_key(vehicle: Vehicle, disc: Discretization) -> str:
-    return cache.make_key("solution", vehicle.content_hash, disc.as_dict())
+    return cache.make_key("solution", vehicle.content_hash, disc.as_dict(), physics_source_hash())
 
 
 def _solution_arrays(sol: VehicleSolution) -> dict:
@@ -213,7 +233,7 @@ def mount_response(vehicle: Vehicle, points_body_m, disc: Discretization = Discr
     """
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    key = cache.make_key("response", vehicle.content_hash, disc.as_dict(), pts)
+    key = cache.make_key("response", vehicle.content_hash, disc.as_dict(), physics_source_hash(), pts)
     if use_cache:
         hit = cache.load("response", key)
         if hit is not None:
