@@ -20,7 +20,7 @@ import time
 import numpy as np
 
 from vehiclemag.field.discretize import discretize
-from vehiclemag.field.kernel import cell_field, cell_field_matrix, near_pairs
+from vehiclemag.field.kernel import cell_field, cell_field_matrix, is_cube, near_pairs
 from vehiclemag.field.solver import collocation
 from vehiclemag.vehicle import resolve_vehicle
 
@@ -53,7 +53,7 @@ def main() -> None:
     t_matrix = best(lambda: cell_field_matrix(pts, ce.center_m, ce.dims_m, ce.axes, 4.0, out, 0, near))
     t_apply = best(lambda: cell_field(pts, ce.center_m, ce.dims_m, ce.axes, 4.0, pol, field, near))
     pairs = len(pts) * len(ce)
-    cube = np.ptp(ce.dims_m, axis=1) <= 1e-12 * ce.dims_m.max(axis=1)
+    cube = is_cube(ce.dims_m)
     print(json.dumps({
         "preset": args.preset, "points": len(pts), "cells": len(ce),
         "cubes": int(cube.sum()), "other_cuboids": int((~cube).sum()),

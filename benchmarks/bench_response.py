@@ -22,7 +22,7 @@ import numpy as np
 
 
 def _one_preset(name: str, queue) -> None:
-    from vehiclemag.field.discretize import Discretization, discretize
+    from vehiclemag.field.discretize import Discretization
     from vehiclemag.field.response import cabin_grid, response_from_solution, vehicle_solution
     from vehiclemag.vehicle import resolve_vehicle
 
@@ -46,7 +46,7 @@ def _one_preset(name: str, queue) -> None:
         "sheet_triangles": len(sol.model.sheets),
         "solid_cells": len(sol.model.cells),
         "unknowns": sol.model.n_dof,
-        "solid_overlaps_removed": discretize(veh, disc).overlaps.as_dict(),
+        "solid_overlaps_removed": sol.model.overlaps.as_dict(),  # a fresh solve: its model has them
         "excitations": len(sol.columns),
         "load_s": round(t_load, 2),
         "solve_s": round(t_solve, 2),
@@ -62,7 +62,7 @@ def _one_preset(name: str, queue) -> None:
 
 
 def evaluation_throughput(n: int = 1_000_000) -> dict:
-    from vehiclemag.field.discretize import Discretization, discretize
+    from vehiclemag.field.discretize import Discretization
     from vehiclemag.field.response import MountResponse
 
     rng = np.random.default_rng(0)

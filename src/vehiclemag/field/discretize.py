@@ -387,11 +387,25 @@ def graded_split(v, f, magnets, disc: Discretization):
     return split_until(v, f, max_edge)
 
 
-def magnet_cells(cell_parts):
-    """(cell centres (n, 3), cell moments (n, 3) [A m^2]) of the permanent magnets
-    (|J_r| >= 0.05 T: loudspeakers, motor magnets) among the solids."""
-    parts = [(c, jr * np.prod(d, axis=1)[:, None] / MU0) for c, d, _a, _chi, jr, _idx in cell_parts
-             if np.linalg.norm(jr[0]) >= 0.05]
+#: a solid is a permanent magnet from this |J_r| [T] (loudspeakers, motor magnets; not the
+#: few mT of a cast-iron block), and permeable iron from this mean susceptibility (mu_r >= 10;
+#: not a cell-can array)
+MAGNET_MIN_JR_T = 0.05
+PERMEABLE_MIN_CHI = 9.0
+
+
+def is_magnet(jr) -> bool:
+    return float(np.linalg.norm(jr)) >= MAGNET_MIN_JR_T
+
+
+def is_permeable(chi_body) -> bool:
+    return float(np.trace(chi_body)) / 3 >= PERMEABLE_MIN_CHI
+
+
+def magnet_cells(cells):
+    """(cell centres (n, 3), cell moments (n, 3) [A m^2]) of the permanent magnets among
+    ``cells``, an iterable of (centres (m, 3), dims (m, 3), J_r (m, 3) [T]) per solid part."""
+    parts = [(c, jr * np.prod(d, axis=1)[:, None] / MU0) for c, d, jr in cells if is_magnet(jr[0])]
     if not parts:
         return np.zeros((0, 3)), np.zeros((0, 3))
     return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
@@ -407,10 +421,10 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization, own_grid=froz
         return np.concatenate(parts) if parts else np.zeros((0, 3))
 
     #: permanent magnets (|J_r| >= 0.05 T: loudspeakers, motor magnets) drive the graded split
-    magnets = magnet_cells(cell_parts)
+    magnets = magnet_cells((c, d, jr) for c, d, _a, _chi, jr, _idx in cell_parts)
     for level in range(max(disc.contact_levels, 1)):
         first = level == 0
-        permeable_centers = (centers(lambda p: np.trace(p[3][0]) / 3 >= 9.0)
+        permeable_centers = (centers(lambda p: is_permeable(p[3][0]))
                              if disc.contact_levels > 0 else np.zeros((0, 3)))
         sheet_pts = (np.concatenate([p[0][p[1]].mean(axis=1) for p in sheet_parts])
                      if sheet_parts else np.zeros((0, 3)))
@@ -434,7 +448,7 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization, own_grid=froz
             break
         probe = np.concatenate([sheet_pts, sheet_verts]) if len(sheet_pts) else sheet_pts
         for c, d, a, chi, jr, idx in cell_parts:
-            permeable = np.trace(chi[0]) / 3 >= 9.0  # weakly magnetic solids (cell arrays) are left
+            permeable = is_permeable(chi[0])  # weakly magnetic solids (cell arrays) are left
             reach = disc.contact_m + d.max(axis=1) / 2
             near = (_distance_to_points(c, probe) < reach) & permeable & (idx[0] not in own_grid)
             if near.any():
@@ -449,8 +463,8 @@ def refine_contacts(sheet_parts, cell_parts, disc: Discretization, own_grid=froz
 def is_weak_solid(component: Component) -> bool:
     """A weakly magnetic solid (every mu_r < 10, |J_r| < 0.05 T: a cell-can array), voxelized at
     ``Discretization.weak_solid_pitch_m``."""
-    return (component.kind == "solid" and float(np.max(component.material.susceptibility)) < 9.0
-            and float(np.linalg.norm(component.material.remanence_T)) < 0.05)
+    return (component.kind == "solid" and float(np.max(component.material.susceptibility)) < PERMEABLE_MIN_CHI
+            and not is_magnet(component.material.remanence_T))
 
 
 def solid_cell_parts(solids, disc: Discretization):
@@ -462,13 +476,12 @@ def solid_cell_parts(solids, disc: Discretization):
     on the magnet-iron grid)."""
     raw = [solid_cells(comp, disc.weak_solid_pitch_m if is_weak_solid(comp) else disc.solid_pitch_m,
                        disc.min_solid_cells) for _idx, comp, _chi, _jr in solids]
-    magnets = [(r[0], np.broadcast_to(jr, r[0].shape) * np.prod(r[1], axis=1)[:, None] / MU0)
-               for r, (_i, _c, _x, jr) in zip(raw, solids) if np.linalg.norm(jr) >= 0.05]
+    magnets = magnet_cells((r[0], r[1], np.broadcast_to(jr, r[0].shape))
+                           for r, (_i, _c, _x, jr) in zip(raw, solids))
     own_grid = set()
-    if magnets:
-        magnets = (np.concatenate([m[0] for m in magnets]), np.concatenate([m[1] for m in magnets]))
+    if len(magnets[0]):
         for k, (idx, comp, chi, jr) in enumerate(solids):
-            if (np.trace(chi) / 3 >= 9.0 and np.linalg.norm(jr) < 0.05
+            if (is_permeable(chi) and not is_magnet(jr)
                     and magnet_field_T(raw[k][0], magnets).max() >= disc.magnet_iron_field_T):
                 # iron the magnets' flux closes through, on its own finer grid
                 raw[k] = solid_cells(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),

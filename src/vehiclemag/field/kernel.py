@@ -104,6 +104,12 @@ def exact_tensor(d, dims, axes):
     return out
 
 
+def is_cube(dims) -> np.ndarray:
+    """(n,) bool: the cells with side lengths ``dims`` (n, 3) are cubes (to round-off)."""
+    dims = np.asarray(dims, dtype=float)
+    return np.ptp(dims, axis=1) <= 1e-12 * dims.max(axis=1, initial=0.0)
+
+
 def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
     """``N`` for pairs: exact near the cell, expansion beyond ``near_ratio * max(dims)``.
 
@@ -117,7 +123,7 @@ def interaction_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
         out[near] = exact_tensor(d[near], dims[near], axes[near])
     far = ~near
     if far.any():
-        cube = np.ptp(dims, axis=1) <= 1e-12 * dims.max(axis=1)
+        cube = is_cube(dims)
         # for a cube the second-order correction vanishes identically (1/r is harmonic):
         # the dipole is the expansion, at a third of the cost
         fc, fn = far & cube, far & ~cube
@@ -289,7 +295,7 @@ def _columns(points, centers, dims, axes, out):
     A = np.asarray(axes, dtype=float)
     Q = np.einsum("nik,nk,njk->nij", A, d**2 / 24.0, A)
     q = np.ascontiguousarray(np.stack([Q[:, 0, 0], Q[:, 1, 1], Q[:, 2, 2], Q[:, 0, 1], Q[:, 0, 2], Q[:, 1, 2]], axis=1))
-    cuboid = np.flatnonzero(np.ptp(d, axis=1) > 1e-12 * d.max(axis=1, initial=0.0)).astype(np.int64)
+    cuboid = np.flatnonzero(~is_cube(d)).astype(np.int64)
     return (pts, *(np.ascontiguousarray(c[:, j]) for j in range(3)), np.prod(d, axis=1), q, cuboid)
 
 
