@@ -1,9 +1,12 @@
 """Mesh-refinement study of the magnetostatics (issue 2), printed as one JSON object.
 
-For a preset, solves the vehicle at the default discretization, at a coarser one
-(no contact refinement) and at finer ones, each making one length of the default
-finer by about 2/3 (the study's "next finer" levels):
+For a preset, solves the vehicle at the default discretization, with the magnets'
+couplings to the sheets at the triangles' centroids instead of averaged over them
+(``centroid_magnets``, the rule before 0.3.0), and at finer levels, each making one
+length of the default finer by about 2/3 (the study's "next finer" levels):
 
+* ``contact``: sheets and permeable solids closer than 5 cm split once (1 -> 4
+  triangles, 1 -> 8 cubes; the default before 0.3.0);
 * ``fine_shell``: every shell triangle's longest edge 0.30 -> 0.20 m;
 * ``fine_mounts``: the grading near the mounts 0.7x finer (grade and its floor);
 * ``fine_magnets``: the graded split near magnets 0.7x finer;
@@ -48,8 +51,9 @@ def main() -> None:
     pts = np.array([veh.mounts[m].position_body_m for m in mounts])
     focus = tuple(float(v) for v in pts.reshape(-1))
     levels = {
-        "no_contact": replace(base, contact_levels=0),
         "default": base,
+        "centroid_magnets": replace(base, magnet_average_ratio=0.0),
+        "contact": replace(base, contact_levels=1),
         "fine_shell": replace(base, shell_edge_m=base.shell_edge_m * 2 / 3),
         "fine_mounts": replace(base, mount_grade=base.mount_grade * 0.7,
                                mount_min_edge_m=base.mount_min_edge_m * 0.7),

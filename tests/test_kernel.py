@@ -7,7 +7,7 @@
   round-off only).
 * The far-field expansion of a cuboid's interaction tensor against magpylib's exact
   cuboid field at the switch distance (its error falls as (a/r)^4).
-* The compiled cell kernel against :func:`interaction_tensor` pair by pair, cubes and
+* The compiled cell kernel (and :func:`pair_tensor`) against :func:`interaction_tensor` pair by pair, cubes and
   plates, rotated, near and far.
 """
 
@@ -20,7 +20,8 @@ import trimesh
 
 from tests._vehicles import component, vehicle
 from vehiclemag.field.discretize import Discretization, discretize
-from vehiclemag.field.kernel import cell_field, cell_field_matrix, exact_tensor, far_tensor, interaction_tensor
+from vehiclemag.field.kernel import (cell_field, cell_field_matrix, exact_tensor, far_tensor, interaction_tensor,
+                                    pair_tensor)
 from vehiclemag.field.sheet import dof_field_matrix, edge_field
 
 
@@ -146,6 +147,11 @@ def test_compiled_cell_kernel_matches_interaction_tensor(sheet_model):
     cell_field(pts, centers, dims, axes, 4.0, pol, got)
     want = np.einsum("pim,mk->pik", ref, pol.reshape(3 * n, 4))
     assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+    # the pairwise form (magnet couplings averaged over sheet triangles) agrees pair by pair
+    D = np.repeat(dims[None], len(pts), 0).reshape(-1, 3)
+    pair = pair_tensor(d, D, np.repeat(axes[None], len(pts), 0).reshape(-1, 3, 3), 4.0)
+    scale = np.abs(N).reshape(len(d), -1).max(axis=1)[:, None, None]
+    assert np.all(np.abs(pair - N) <= 1e-12 * scale)
 
 
 def test_matrix_free_field_and_operator_match_the_assembled_matrix(sheet_model):

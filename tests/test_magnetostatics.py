@@ -189,15 +189,17 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     (80/30 x 13 mm, J_r = 0.39 T, 17 A m^2) 4 cm above a 1.0 x 0.6 m, 0.7 mm, mu_r = 300
     panel meshed as the presets are (0.2 m cells, 0.28 m hypotenuses); b at five points
     0.6-1 m away. No closed form exists for a finite panel; the reference is the graded
-    split at grade 0.25 (3,066 triangles; 0.13 % from grade 0.18 at 6,900 triangles).
-    Measured max |b - b_ref| / |b_ref| at grades 1.0 / 0.7 / 0.5 / 0.35 without relaxation:
-    1.95 / 0.90 / 0.43 / 0.15 % (201 / 441 / 759 / 1,815 triangles: the error falls about
-    as grade^1.5-2); the default (grade 0.7, relaxed where the magnet's field is below
-    0.3 mT, 378 triangles) 1.97 % (version 0.2.0: the ring is one layer of cells exactly as
-    thick as the magnet; at 0.1.0, one layer of 19 mm cubes: 0.86 / 0.47 / 0.19 %, 2.06 %): the relaxation gives back the gain on this large flat
-    panel (the hatchback's front door with its neighbours gains 4x, README). Asserts: the
-    default within 3 %, and the error falls from grade 1.0 to 0.7 to 0.35 (no relaxation)
-    to below 0.5 %."""
+    split at grade 0.25 (3,066 triangles; 0.14 % from grade 0.18 at 6,900 triangles).
+    Measured max |b - b_ref| / |b_ref| at grades 1.0 / 0.7 / 0.5 / 0.35 without relaxation
+    (201 / 441 / 759 / 1,815 triangles), with the magnet's coupling averaged over each
+    triangle (the default, :mod:`vehiclemag.field.magnet_averaging`): 0.93 / 0.43 / 0.22 /
+    0.11 %; at the centroids alone: 1.94 / 0.89 / 0.43 / 0.14 % (the error falls about as
+    grade^2). The default grading (grade 0.7, relaxed where the magnet's field is below
+    0.3 mT, 378 triangles): 1.12 % averaged, 1.97 % at the centroids: the relaxation gives
+    back the grading's gain on this large flat panel (the hatchback's front door with its
+    neighbours gains 4x, README). Asserts: the default within 1.5 %, averaging cuts its
+    error by at least a third, and the error falls from grade 1.0 to 0.7 to 0.35 (no
+    relaxation) to below 0.25 %."""
     ring = trimesh.creation.annulus(r_min=0.015, r_max=0.04, height=0.013)
     veh = vehicle([
         component("magnet", ring, mu_r=1.1, remanence_T=(0, 0, 0.39), position=(0.1, 0.05, 0.04)),
@@ -213,11 +215,14 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     def err(b):
         return np.max(np.linalg.norm(b - ref, axis=1) / np.linalg.norm(ref, axis=1))
 
-    assert err(hard_iron(Discretization())) < 0.03
+    default = err(hard_iron(Discretization()))
+    centroid = err(hard_iron(Discretization(magnet_average_ratio=0.0)))
+    assert default < 0.015, default
+    assert default < centroid * 2 / 3, (default, centroid)
     graded = [err(hard_iron(Discretization(contact_grade=g, contact_field_T=0.0, contact_min_edge_m=0.0125)))
               for g in (1.0, 0.7, 0.35)]
     assert graded[0] > graded[1] > graded[2], graded
-    assert graded[2] < 0.005, graded
+    assert graded[2] < 0.0025, graded
 
 
 def test_iron_in_a_magnets_field_gets_its_own_finer_grid():

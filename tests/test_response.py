@@ -52,7 +52,8 @@ def test_map_reproduces_direct_solve(small_vehicle, tmp_path, monkeypatch):
     for _ in range(3):
         b_earth = rng.normal(size=3) * 30e-6
         currents = rng.normal(size=2) * 20.0
-        x = solve_excitation(small_vehicle, model, b_earth, currents, disc.near_ratio)
+        x = solve_excitation(small_vehicle, model, b_earth, currents, disc.near_ratio,
+                             average_ratio=disc.magnet_average_ratio)
         direct = total_field(small_vehicle, model, x, pts, b_earth, currents, disc.near_ratio)
         for p in range(len(pts)):
             mapped = resp.field_body_T(b_earth, currents, point=p)

@@ -78,6 +78,9 @@ class Discretization:
         mount, meshed at 0.2 m, changed W there by 1 % under refinement; against a fine
         reference W at that mount is off by 1.9 % without this grading, 0.95 % at grade
         1.0, 0.6 % at 0.5).
+    magnet_average_ratio : a sheet triangle closer to a magnet cell than this many times its
+        longest edge answers the magnet's field averaged over the triangle instead of the
+        field at its centroid (:mod:`vehiclemag.field.magnet_averaging`; 0 turns it off).
     focus_points_m, focus_radius_m, focus_edge_m : optional local refinement: shell
         triangles whose centroid lies within ``focus_radius_m`` of any of the points
         (a flat tuple x0, y0, z0, x1, ...) are split until no edge exceeds
@@ -89,7 +92,7 @@ class Discretization:
     solid_pitch_m: float = 0.08
     min_solid_cells: int = 8
     near_ratio: float = 4.0
-    contact_levels: int = 1
+    contact_levels: int = 0
     contact_m: float = 0.05
     contact_grade: float = 0.7
     contact_min_edge_m: float = 0.025
@@ -99,6 +102,7 @@ class Discretization:
     magnet_iron_field_T: float = 0.01
     mount_grade: float = 0.7
     mount_min_edge_m: float = 0.05
+    magnet_average_ratio: float = 4.0
     focus_points_m: tuple = ()
     focus_radius_m: float = 0.0
     focus_edge_m: float = 0.0
@@ -108,6 +112,8 @@ class Discretization:
             v = getattr(self, name)
             if not (np.isfinite(v) and v > 0):
                 raise InputError(f"Discretization.{name} must be > 0, got {v!r}")
+        if not (np.isfinite(self.magnet_average_ratio) and self.magnet_average_ratio >= 0):
+            raise InputError(f"Discretization.magnet_average_ratio must be >= 0, got {self.magnet_average_ratio!r}")
         if self.min_solid_cells < 1:
             raise InputError("Discretization.min_solid_cells must be >= 1")
 
@@ -207,6 +213,14 @@ class Sheets:
     @property
     def volume_m3(self) -> np.ndarray:
         return self.area_m2 * self.thickness_m
+
+    @cached_property
+    def response_map(self) -> np.ndarray:
+        """(F, 2, 3): a triangle's two unknowns per unit field at it, ``E^T chi E E^T``
+        (the tangential susceptibility; ``E`` the :attr:`basis`)."""
+        E = self.basis
+        K = np.einsum("fiq,fij,fjr->fqr", E, self.chi_body, E)
+        return np.einsum("fqr,fir->fqi", K, E)
 
     @cached_property
     def edges(self) -> tuple[np.ndarray, np.ndarray]:

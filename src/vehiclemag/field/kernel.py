@@ -244,6 +244,44 @@ def _cell_far_apply_kernel(points, cx, cy, cz, volume, q, cuboid, near, pol_t, o
                 out[i, 2, k] += m[2, 0] * jx + m[2, 1] * jy + m[2, 2] * jz
 
 
+@numba.njit(nogil=True, cache=True, error_model="numpy")
+def _pair_far_kernel(d, q, volume, far, out):  # pragma: no cover - compiled
+    # out[p] = N of pair p (second-order expansion) where far[p]
+    m = np.empty((3, 3))
+    for p in range(d.shape[0]):
+        if not far[p]:
+            continue
+        _minus_far_N(d[p, 0], d[p, 1], d[p, 2], q[p], volume[p], m)
+        for a in range(3):
+            for b in range(3):
+                out[p, a, b] = -m[a, b]
+
+
+def _second_moments(dims, axes) -> np.ndarray:
+    """(n, 6): entries xx, yy, zz, xy, xz, yz of ``Q = sum_k (a_k^2 / 24) e_k e_k^T`` (a_k the
+    cell's sides along its axes e_k) in the body frame."""
+    Q = np.matmul(axes * (dims**2 / 24.0)[:, None, :], np.swapaxes(axes, 1, 2))
+    return np.ascontiguousarray(np.stack([Q[:, 0, 0], Q[:, 1, 1], Q[:, 2, 2], Q[:, 0, 1], Q[:, 0, 2], Q[:, 1, 2]], axis=1))
+
+
+def pair_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
+    """:func:`interaction_tensor` for many pairs, the far ones compiled (the second-order
+    expansion in the Q form of the cell kernels, which for a cube is the dipole to
+    round-off): the same arguments and result, to 1e-12 (tests/test_kernel.py)."""
+    d = np.ascontiguousarray(d, dtype=float)
+    dims = np.asarray(dims, dtype=float)
+    axes = np.asarray(axes, dtype=float)
+    out = np.empty((len(d), 3, 3))
+    if not len(d):
+        return out
+    near = np.sqrt(np.einsum("mi,mi->m", d, d)) < near_ratio * dims.max(axis=1)
+    if near.any():
+        out[near] = exact_tensor(d[near], dims[near], axes[near])
+    q = _second_moments(dims, axes)
+    _pair_far_kernel(d, q, np.prod(dims, axis=1), ~near, out)
+    return out
+
+
 @dataclass(frozen=True)
 class NearPairs:
     """The (point, cell) pairs the compiled far-field kernels leave out, and their tensors.
@@ -293,8 +331,7 @@ def _columns(points, centers, dims, axes, out):
     check_out(out, len(pts))
     c, d = np.asarray(centers, dtype=float), np.asarray(dims, dtype=float)
     A = np.asarray(axes, dtype=float)
-    Q = np.einsum("nik,nk,njk->nij", A, d**2 / 24.0, A)
-    q = np.ascontiguousarray(np.stack([Q[:, 0, 0], Q[:, 1, 1], Q[:, 2, 2], Q[:, 0, 1], Q[:, 0, 2], Q[:, 1, 2]], axis=1))
+    q = _second_moments(d, A)
     cuboid = np.flatnonzero(~is_cube(d)).astype(np.int64)
     return (pts, *(np.ascontiguousarray(c[:, j]) for j in range(3)), np.prod(d, axis=1), q, cuboid)
 

@@ -36,6 +36,7 @@ import scipy.linalg
 from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Discretization, Model, discretize
 from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, near_pairs
+from vehiclemag.field.magnet_averaging import magnet_average_correction
 from vehiclemag.field.sheet import charge_field, dof_field_matrix
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle import Vehicle
@@ -105,10 +106,7 @@ def collocation(model: Model):
     pts = np.concatenate([sh.centroid_m, ce.center_m])
     rows = []
     if len(sh):
-        E = sh.basis  # (F, 3, 2)
-        K = np.einsum("fiq,fij,fjr->fqr", E, sh.chi_body, E)  # tangential chi (F, 2, 2)
-        Xs = np.einsum("fqr,fir->fqi", K, E)  # (F, 2, 3)
-        rows.append(Xs)
+        rows.append(sh.response_map)  # (F, 2, 3)
     if len(ce):
         rows.append(ce.chi_body)
     return pts, rows
@@ -137,10 +135,13 @@ def _block(near: NearPairs | None, sl: slice) -> NearPairs | None:
     return None if near is None else near.block(sl)
 
 
-def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: NearPairs | None = None) -> np.ndarray:
+def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: NearPairs | None = None,
+                      correction=None) -> np.ndarray:
     """The dense operator ``I - X F`` of equation (1), (n_dof, n_dof), C-ordered, in
     ``dtype`` (computed in float64, rounded as each block is stored). ``near``: the
-    collocation points' :class:`NearPairs`, if already known."""
+    collocation points' :class:`NearPairs`, if already known; ``correction``: a sparse
+    (n_dof, n_dof) term added to it (the magnet couplings averaged over the sheet
+    triangles, :mod:`vehiclemag.field.magnet_averaging`)."""
     pts, blocks = collocation(model)  # blocks: (F, 2, 3) sheet maps, (C, 3, 3) cell maps
     near = _collocation_near_pairs(model, near_ratio) if near is None else near
     n = model.n_dof
@@ -164,6 +165,9 @@ def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: N
 
     _parallel(fill, _chunks(len(pts), n // 3 + 1))
     A[np.arange(n), np.arange(n)] += 1.0
+    if correction is not None:
+        c = correction.tocoo()
+        A[c.row, c.col] += c.data.astype(dtype)
     return A
 
 
@@ -188,16 +192,21 @@ def field_of(points_m, model: Model, near_ratio: float, x, near: NearPairs | Non
     return out
 
 
-def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = None) -> np.ndarray:
+def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = None,
+                   correction=None) -> np.ndarray:
     """``(I - X F) x`` for x (n_dof, k), float64, without the matrix: the field of the
     polarizations ``x`` at every collocation point through the compiled kernels (what
     the mixed-precision refinement needs in float64, at a quarter of the float32 LU's
-    memory instead of the float64 matrix's twice)."""
+    memory instead of the float64 matrix's twice); ``correction`` as in
+    :func:`assemble_operator`."""
     x = np.asarray(x, dtype=float)
     pts, _ = collocation(model)
     X = _response_rows(model)
     f = field_of(pts, model, near_ratio, x, near)  # (M, 3, k)
-    return x - np.einsum("ri,rik->rk", X, f[_element_of_dof(model)])
+    out = x - np.einsum("ri,rik->rk", X, f[_element_of_dof(model)])
+    if correction is not None:
+        out += correction @ x
+    return out
 
 
 def _parallel(func, items) -> None:
@@ -285,7 +294,7 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     t0 = time.perf_counter()
     model = discretize(vehicle, disc) if model is None else model
     rhs = right_hand_sides(vehicle, model)
-    x = solve_operator(model, disc.near_ratio, rhs)
+    x = solve_operator(model, disc.near_ratio, rhs, disc.magnet_average_ratio)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,
@@ -302,8 +311,11 @@ REFINE_TOL = 1e-12
 REFINE_MAX_ITER = 10
 
 
-def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray) -> np.ndarray:
-    """Solve equation (1), ``(I - X F) x = rhs`` (rhs (n, k)), to float64 accuracy.
+def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
+                   average_ratio: float = Discretization.magnet_average_ratio) -> np.ndarray:
+    """Solve equation (1), ``(I - X F) x = rhs`` (rhs (n, k)), to float64 accuracy, with
+    the sheets' couplings to magnets within ``average_ratio`` triangle sizes averaged over
+    the triangles (:mod:`vehiclemag.field.magnet_averaging`; 0: centroid collocation).
 
     Mixed precision (as LAPACK's ``dsgesv``): the operator assembled in float32 and
     LU-factored in place (half the time and memory traffic of a float64 LU, which
@@ -319,7 +331,8 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray) -> np.ndarr
     # A is C-ordered, so A.T is a Fortran-ordered view LAPACK factors in place;
     # A x = b is solved as (A^T)^T x = b (trans=1)
     near = _collocation_near_pairs(model, near_ratio)  # once, for the assembly and every residual
-    a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near)
+    correction = magnet_average_correction(model, near_ratio, average_ratio)
+    a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near, correction=correction)
     lu32 = scipy.linalg.lu_factor(a32.T, overwrite_a=True, check_finite=False)
     del a32
 
@@ -329,12 +342,12 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray) -> np.ndarr
     x = solve32(b)
     norm_b = np.maximum(np.linalg.norm(b, axis=0), np.finfo(float).tiny)
     for _ in range(REFINE_MAX_ITER):
-        r = b - apply_operator(model, near_ratio, x, near)
+        r = b - apply_operator(model, near_ratio, x, near, correction)
         if np.all(np.linalg.norm(r, axis=0) <= REFINE_TOL * norm_b):
             return x[:, 0] if vec else x
         x += solve32(r)
     lu32 = None  # free it before the float64 operator
-    a64 = assemble_operator(model, near_ratio, near=near)
+    a64 = assemble_operator(model, near_ratio, near=near, correction=correction)
     lu = scipy.linalg.lu_factor(a64.T, overwrite_a=True, check_finite=False)
     x = scipy.linalg.lu_solve(lu, b, trans=1, check_finite=False)
     return x[:, 0] if vec else x
@@ -346,7 +359,8 @@ def induced_field(solution: VehicleSolution, points_body_m) -> np.ndarray:
 
 
 def solve_excitation(vehicle: Vehicle, model: Model, b_ext_body_T, currents_A=None,
-                     near_ratio: float = 4.0, include_remanence: bool = True) -> np.ndarray:
+                     near_ratio: float = 4.0, include_remanence: bool = True,
+                     average_ratio: float = Discretization.magnet_average_ratio) -> np.ndarray:
     """One direct solve of equation (1) for one actual excitation (no superposition).
 
     The reference the superposed :class:`VehicleSolution` is tested against:
@@ -362,7 +376,7 @@ def solve_excitation(vehicle: Vehicle, model: Model, b_ext_body_T, currents_A=No
     rhs = np.einsum("ri,ri->r", X, b[elem])
     if include_remanence:
         rhs = rhs + _remanence_dofs(model)
-    A = assemble_operator(model, near_ratio)
+    A = assemble_operator(model, near_ratio, correction=magnet_average_correction(model, near_ratio, average_ratio))
     return np.linalg.solve(A, rhs)
 
 
