@@ -245,13 +245,14 @@ def _cell_far_apply_kernel(points, cx, cy, cz, volume, q, cuboid, near, pol_t, o
 
 
 @numba.njit(nogil=True, cache=True, error_model="numpy")
-def _pair_far_kernel(d, q, volume, far, out):  # pragma: no cover - compiled
-    # out[p] = N of pair p (second-order expansion) where far[p]
+def _pair_far_kernel(d, q, volume, owner, far, out):  # pragma: no cover - compiled
+    # out[p] = N of displacement p from cell owner[p] (second-order expansion) where far[p]
     m = np.empty((3, 3))
     for p in range(d.shape[0]):
         if not far[p]:
             continue
-        _minus_far_N(d[p, 0], d[p, 1], d[p, 2], q[p], volume[p], m)
+        c = owner[p]
+        _minus_far_N(d[p, 0], d[p, 1], d[p, 2], q[c], volume[c], m)
         for a in range(3):
             for b in range(3):
                 out[p, a, b] = -m[a, b]
@@ -267,19 +268,25 @@ def _second_moments(dims, axes) -> np.ndarray:
 def pair_tensor(d, dims, axes, near_ratio: float = NEAR_RATIO):
     """:func:`interaction_tensor` for many pairs, the far ones compiled (the second-order
     expansion in the Q form of the cell kernels, which for a cube is the dipole to
-    round-off): the same arguments and result, to 1e-12 (tests/test_kernel.py)."""
-    d = np.ascontiguousarray(d, dtype=float)
+    round-off), to 1e-12 of it (tests/test_kernel.py). ``dims`` (P, 3), ``axes`` (P, 3, 3)
+    the cells; ``d`` (P, 3), or (P, Q, 3) for Q displacements from each cell; the result
+    (P, 3, 3) or (P, Q, 3, 3)."""
+    d = np.asarray(d, dtype=float)
     dims = np.asarray(dims, dtype=float)
     axes = np.asarray(axes, dtype=float)
-    out = np.empty((len(d), 3, 3))
-    if not len(d):
-        return out
-    near = np.sqrt(np.einsum("mi,mi->m", d, d)) < near_ratio * dims.max(axis=1)
+    P = len(dims)
+    if d.shape[0] != P or d.shape[-1] != 3:
+        raise ValueError(f"d must be (P, 3) or (P, Q, 3) for P = {P} cells, got {d.shape}")
+    flat = np.ascontiguousarray(d.reshape(-1, 3))
+    owner = np.repeat(np.arange(P), len(flat) // max(P, 1))
+    out = np.empty((len(flat), 3, 3))
+    if not len(flat):
+        return out.reshape(d.shape[:-1] + (3, 3))
+    near = np.sqrt(np.einsum("mi,mi->m", flat, flat)) < near_ratio * dims.max(axis=1)[owner]
     if near.any():
-        out[near] = exact_tensor(d[near], dims[near], axes[near])
-    q = _second_moments(dims, axes)
-    _pair_far_kernel(d, q, np.prod(dims, axis=1), ~near, out)
-    return out
+        out[near] = exact_tensor(flat[near], dims[owner[near]], axes[owner[near]])
+    _pair_far_kernel(flat, _second_moments(dims, axes), np.prod(dims, axis=1), owner, ~near, out)
+    return out.reshape(d.shape[:-1] + (3, 3))
 
 
 @dataclass(frozen=True)

@@ -85,9 +85,7 @@ def magnet_average_correction(model: Model, near_ratio: float, ratio: float,
         f, c = f_idx[lo: lo + step], c_idx[lo: lo + step]
         dims, axes = ce.dims_m[c], ce.axes[c]
         points = np.einsum("qk,pki->pqi", bary, tri[f])  # (p, Q, 3)
-        d = (points - ce.center_m[c][:, None, :]).reshape(-1, 3)
-        N_avg = pair_tensor(d, np.repeat(dims, Q, axis=0), np.repeat(axes, Q, axis=0),
-                                   near_ratio).reshape(len(f), Q, 3, 3).mean(axis=1)
+        N_avg = pair_tensor(points - ce.center_m[c][:, None, :], dims, axes, near_ratio).mean(axis=1)
         N_cen = pair_tensor(centroid[f] - ce.center_m[c], dims, axes, near_ratio)
         delta = np.matmul(X[f], N_avg - N_cen)  # (p, 2, 3)
         rows.append(np.broadcast_to((2 * f)[:, None, None] + np.arange(2)[None, :, None], delta.shape))
