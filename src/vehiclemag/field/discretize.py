@@ -73,8 +73,8 @@ class Discretization:
         solid's cubes split into 8, this many times. Off by default since 0.3.0: it
         was added when cubes reached past their parts (a gearbox 12 mm from a rail moved W
         at the windshield by 1.7 %); with cells that tile their parts, one level changes b
-        by <= 0.5 % and W by <= 0.11 % at every preset's mounts for 3-38 % more unknowns
-        (the study's ``contact`` level, README).
+        by <= 0.9 % (<= 0.004 uT) and W by <= 0.11 % at every preset's mounts for 3-38 %
+        more unknowns (the study's ``contact`` level, README).
     mount_grade, mount_min_edge_m : shell triangles are split until no edge exceeds
         ``mount_grade`` times their distance to the vehicle's nearest mount point, nor
         goes below ``mount_min_edge_m`` [m] (a 50 mm steering-column tube 0.1 m from its
