@@ -278,12 +278,17 @@ def shell_triangles(component: Component, edge_m: float):
     return v, f
 
 
+def longest_edges_m(triangles_m) -> np.ndarray:
+    """(F,): the longest edge [m] of each triangle (F, 3, 3)."""
+    return np.linalg.norm(triangles_m - np.roll(triangles_m, -1, axis=1), axis=2).max(axis=1)
+
+
 def split_until(v, f, max_edge, iterations: int = 8):
     """Split (1 -> 4) every triangle whose longest edge exceeds ``max_edge(centroids)``
     [m], repeatedly, until none does (or after ``iterations`` rounds)."""
     for _ in range(iterations):
         tri = v[f]
-        longest = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
+        longest = longest_edges_m(tri)
         sel = np.flatnonzero(longest > max_edge(tri.mean(axis=1)))
         if sel.size == 0:
             break
@@ -411,8 +416,9 @@ MAGNET_MIN_JR_T = 0.05
 PERMEABLE_MIN_CHI = 9.0
 
 
-def is_magnet(jr) -> bool:
-    return float(np.linalg.norm(jr)) >= MAGNET_MIN_JR_T
+def is_magnet(jr):
+    """A remanent polarization ``jr`` (3,) [T] is a permanent magnet's; for (n, 3), per row."""
+    return np.linalg.norm(np.asarray(jr, dtype=float), axis=-1) >= MAGNET_MIN_JR_T
 
 
 def is_permeable(chi_body) -> bool:

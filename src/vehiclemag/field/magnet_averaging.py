@@ -29,7 +29,7 @@ import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
 
-from vehiclemag.field.discretize import MAGNET_MIN_JR_T, Model
+from vehiclemag.field.discretize import Model, is_magnet, longest_edges_m
 from vehiclemag.field.kernel import pair_tensor
 
 #: sub-triangles per edge of a triangle for the average (n^2 points)
@@ -60,12 +60,12 @@ def magnet_average_correction(model: Model, near_ratio: float, ratio: float,
     sh, ce = model.sheets, model.cells
     if ratio <= 0 or not len(sh) or not len(ce):
         return None
-    magnets = np.flatnonzero(np.linalg.norm(ce.remanence_body_T, axis=1) >= MAGNET_MIN_JR_T)
+    magnets = np.flatnonzero(is_magnet(ce.remanence_body_T))
     if not len(magnets):
         return None
     tri = sh.triangles_m
     centroid = sh.centroid_m
-    longest = np.linalg.norm(tri - np.roll(tri, -1, axis=1), axis=2).max(axis=1)
+    longest = longest_edges_m(tri)
     half_diag = 0.5 * np.linalg.norm(ce.dims_m[magnets], axis=1).max()
     tree = cKDTree(ce.center_m[magnets])
     hits = tree.query_ball_point(centroid, ratio * longest + half_diag)
