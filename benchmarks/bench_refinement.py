@@ -21,7 +21,15 @@ each finer level: max |dW_ij| (W is dimensionless, ~identity), |db| [uT] and
 |db| / |b| per mount. Targets (issue 2): <= 1 % in W and <= 3 % in |b| from the
 default to the next finer level.
 
-Run: python benchmarks/bench_refinement.py [--preset hatchback]  (~6 min on 2 cores;
+Where the remanent parts' fields cancel (the console and cup holder, between the door
+woofers), |db| / |b| divides the same absolute change by a small |b|. So the study also
+prints, at the default discretization, each mount's ``gross_hard_iron_uT`` (the sum of
+the remanent parts' free-space field magnitudes, sum_k |B_k|), its ``cancellation``
+(sum_k |B_k| / |b|, :mod:`vehiclemag.field.hard_iron_sources`) and, per level,
+``db_over_gross`` = |db| / sum_k |B_k|. These explain the relative figures; the targets
+stay as the issue states them.
+
+Run: python benchmarks/bench_refinement.py [--preset hatchback]  (2-8 min on 2 cores;
 the finer levels have 17,000-25,000 unknowns, solved like the default)
 """
 
@@ -35,6 +43,7 @@ import numpy as np
 from dataclasses import replace
 
 from vehiclemag.field.discretize import Discretization, is_weak_solid
+from vehiclemag.field.hard_iron_sources import cancellation, remanent_part_fields
 from vehiclemag.field.response import response_from_solution, vehicle_solution
 from vehiclemag.vehicle import resolve_vehicle
 
@@ -78,6 +87,8 @@ def main() -> None:
         sol = vehicle_solution(veh, disc, use_cache=True)
         r = response_from_solution(veh, sol, pts)
         resp[name] = r
+        if name == "default":
+            default_model = sol.model
         out["levels"][name] = {
             "discretization": disc.as_dict(),
             "elements": sol.model.n_elements,
@@ -88,10 +99,18 @@ def main() -> None:
             "soft_iron": {m: np.round(r.soft_iron[i], 5).tolist() for i, m in enumerate(mounts)},
         }
 
+    parts, part_fields = remanent_part_fields(default_model, pts, base.near_ratio)
+    gross = np.linalg.norm(part_fields, axis=1).sum(axis=1)  # (P,) [T]
+    cancel = cancellation(part_fields, resp["default"].hard_iron_T)
+    out["hard_iron_parts"] = list(parts)
+    out["gross_hard_iron_uT"] = {m: round(float(gross[i] * 1e6), 3) for i, m in enumerate(mounts)}
+    out["cancellation"] = {m: round(float(cancel[i]), 1) for i, m in enumerate(mounts)}
+
     def change(a, b):
         dW = np.abs(resp[b].soft_iron - resp[a].soft_iron).max(axis=(1, 2))
         nb = np.linalg.norm(resp[b].hard_iron_T, axis=1)
-        db = np.linalg.norm(resp[b].hard_iron_T - resp[a].hard_iron_T, axis=1) / np.maximum(nb, 1e-12)
+        abs_db = np.linalg.norm(resp[b].hard_iron_T - resp[a].hard_iron_T, axis=1)
+        db = abs_db / np.maximum(nb, 1e-12)
         return {
             "abs_db_uT": {m: round(float(np.linalg.norm(resp[b].hard_iron_T[i] - resp[a].hard_iron_T[i]) * 1e6), 3)
                           for i, m in enumerate(mounts)},
@@ -99,6 +118,8 @@ def main() -> None:
             "rel_db": {m: round(float(db[i]), 4) for i, m in enumerate(mounts)},
             "worst_max_dW": round(float(dW.max()), 5),
             "worst_rel_db": round(float(db.max()), 4),
+            "db_over_gross": {m: round(float(abs_db[i] / gross[i]), 5) for i, m in enumerate(mounts)},
+            "worst_db_over_gross": round(float((abs_db / gross).max()), 5),
         }
 
     out["changes"] = {name: change("default", name) for name in levels if name != "default"}

@@ -52,3 +52,21 @@ def test_field_command_json(hatchback, capsys):
     assert np.array(out["soft_iron"]).shape == (3, 3)
     assert set(out["circuits_uT_per_A"]) == {c.name for c in hatchback[0].circuits}
     assert out["cells"] == hatchback[1].model.n_elements
+    parts = out["remanent_parts_uT"]
+    assert {"speaker_front_left", "speaker_front_right", "engine_block"} <= set(parts)
+    gross = sum(np.linalg.norm(v) for v in parts.values())
+    assert out["hard_iron_cancellation"] == pytest.approx(gross / np.linalg.norm(out["hard_iron_uT"]), rel=1e-9)
+
+
+def test_field_command_shows_where_hard_iron_cancels(hatchback, capsys):
+    """Between the front door woofers (polarized towards the cabin, fields opposed across
+    the car) the console's b is a small difference: its parts' fields sum to ~20x |b|
+    (measured 22.3), against ~4x at the dashboard (3.8), where one side's woofer and the
+    engine dominate."""
+    c = {}
+    for mount in ("console", "dashboard"):
+        assert cli.main(["field", "--vehicle", "hatchback", "--mount", mount, "--json"]) == 0
+        c[mount] = json.loads(capsys.readouterr().out)["hard_iron_cancellation"]
+    assert c["console"] > 15.0 and c["dashboard"] < 5.0, c
+    assert cli.main(["field", "--vehicle", "hatchback", "--mount", "console"]) == 0
+    assert "cancellation x22" in capsys.readouterr().out

@@ -6,7 +6,8 @@ import numpy as np
 
 from vehiclemag.commands._output import add_json_flag, print_json
 from vehiclemag.earth_field import DEFAULT_SITE, default_earth_field
-from vehiclemag.field.discretize import Discretization
+from vehiclemag.field.discretize import Discretization, discretize
+from vehiclemag.field.hard_iron_sources import cancellation, remanent_part_fields
 from vehiclemag.field.response import mount_response
 from vehiclemag.frames import T_PER_UT, attitude
 from vehiclemag.vehicle import DEFAULT_VEHICLE, resolve_vehicle
@@ -22,7 +23,10 @@ def register(sub) -> None:
             "Print the affine map B_body = W B_earth_body + b + sum_k c_k I_k at a point of the "
             "vehicle (body frame, ISO 8855), with the local Earth field (IGRF-14 at the default "
             "site) and the distorted field for the given heading with the circuits at their "
-            "nominal currents."
+            "nominal currents. It also lists the free-space field of each remanent part at the "
+            "point (nothing induced) and how much their sum cancels: sum_k |B_k| / |b|, large "
+            "where b is the small difference of larger fields (a console between two door "
+            "woofers), which is where b is most sensitive to the model."
         ),
     )
     p.add_argument("--vehicle", default=DEFAULT_VEHICLE, help="preset name or vehicle TOML path")
@@ -42,7 +46,10 @@ def run(args) -> int:
     else:
         mount = args.mount or DEFAULT_MOUNT
         point = veh.mount(mount).position_body_m
-    resp = mount_response(veh, point[None], Discretization())
+    disc = Discretization()
+    resp = mount_response(veh, point[None], disc)
+    part_names, part_fields = remanent_part_fields(discretize(veh, disc), point[None], disc.near_ratio)
+    cancel = float(cancellation(part_fields, resp.hard_iron_T)[0]) if part_names else float("nan")
     earth = default_earth_field()
     b_earth_body = attitude(np.radians(args.heading_deg)).inv().apply(np.array(earth.b_world_T))
     currents = veh.nominal_currents_A()
@@ -58,6 +65,8 @@ def run(args) -> int:
         },
         "nominal_currents_A": dict(zip(resp.circuit_names, currents.tolist())),
         "cells": resp.n_elements,
+        "remanent_parts_uT": {n: (part_fields[0, :, k] / T_PER_UT).tolist() for k, n in enumerate(part_names)},
+        "hard_iron_cancellation": cancel if np.isfinite(cancel) else None,  # None: no parts, or b exactly 0
         "heading_deg": args.heading_deg,
         "site": {k: str(v) for k, v in DEFAULT_SITE.items()},
         "earth_field_body_uT": (b_earth_body / T_PER_UT).tolist(),
@@ -72,6 +81,12 @@ def run(args) -> int:
     for row in resp.soft_iron[0]:
         print("   " + " ".join(f"{v:+.4f}" for v in row))
     print("hard iron b [uT]:      " + " ".join(f"{v:+8.2f}" for v in out["hard_iron_uT"]))
+    if part_names:
+        mags = np.linalg.norm(part_fields[0], axis=0) / T_PER_UT
+        top = np.argsort(-mags)[:3]
+        print(f"  remanent parts' own fields sum to {mags.sum():.2f} uT in magnitude "
+              f"(cancellation x{cancel:.1f}); largest: "
+              + ", ".join(f"{part_names[k]} {mags[k]:.2f} uT" for k in top))
     for n, c in out["circuits_uT_per_A"].items():
         print(f"circuit {n:<14} [uT/A]: " + " ".join(f"{v:+8.4f}" for v in c)
               + f"   (nominal {out['nominal_currents_A'][n]:g} A)")
