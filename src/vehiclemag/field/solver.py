@@ -214,15 +214,13 @@ def _parallel(func, items) -> None:
     arrays, which releases the GIL, and every item writes its own rows. BLAS is held to
     one thread meanwhile: its own threads on top of these oversubscribe the cores (the
     hatchback assembly took 25 s that way, 15 s without)."""
-    from threadpoolctl import threadpool_limits
-
     items = list(items)
     workers = min(len(items), os.cpu_count() or 1)
     if workers <= 1:
         for it in items:
             func(it)
         return
-    with threadpool_limits(limits=1, user_api="blas"), ThreadPoolExecutor(max_workers=workers) as pool:
+    with _blas_threads(1), ThreadPoolExecutor(max_workers=workers) as pool:
         for _ in pool.map(func, items):
             pass
 
@@ -306,6 +304,42 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     )
 
 
+#: Orders from which the threaded LU of the OpenBLAS bundled with scipy (0.3.30, scipy
+#: 1.17.1) crashes with SIGSEGV at the start of getrf on this 2-core machine: float32 from
+#: n = 36,550, float64 from 21,470 (bisected with ``benchmarks/probe_lu_threads.py``); the
+#: same factorization on one BLAS thread runs. From these orders less a 7 % margin,
+#: the dense factorization and its solves run on one BLAS thread (about half the speed)
+#: instead of taking the process down. The presets' default operators (12,500-16,700) and
+#: the refinement study's finer levels (<= 24,300, float32) stay threaded.
+THREADED_LU_MAX_N = {np.dtype(np.float32): 34_000, np.dtype(np.float64): 20_000}
+
+
+def _lu_blas_threads(n: int, dtype) -> int | None:
+    """BLAS threads for a dense LU of order ``n``: None (the library's default) or 1."""
+    return 1 if n >= THREADED_LU_MAX_N[np.dtype(dtype)] else None
+
+
+def _blas_threads(limit: int | None):
+    from contextlib import nullcontext
+
+    from threadpoolctl import threadpool_limits
+
+    return nullcontext() if limit is None else threadpool_limits(limits=limit, user_api="blas")
+
+
+def lu_factor_in_place(a_f: np.ndarray):
+    """``scipy.linalg.lu_factor`` of the Fortran-ordered square ``a_f``, overwriting it,
+    on one BLAS thread from :data:`THREADED_LU_MAX_N` (see there)."""
+    with _blas_threads(_lu_blas_threads(a_f.shape[0], a_f.dtype)):
+        return scipy.linalg.lu_factor(a_f, overwrite_a=True, check_finite=False)
+
+
+def lu_solve_transposed(lu, rhs: np.ndarray) -> np.ndarray:
+    """Solve ``M^T x = rhs`` with ``lu`` = :func:`lu_factor_in_place` of ``M``."""
+    with _blas_threads(_lu_blas_threads(lu[0].shape[0], lu[0].dtype)):
+        return scipy.linalg.lu_solve(lu, rhs, trans=1, check_finite=False)
+
+
 #: relative residual at which the mixed-precision refinement stops (float64 round-off level)
 REFINE_TOL = 1e-12
 REFINE_MAX_ITER = 10
@@ -333,11 +367,11 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
     near = _collocation_near_pairs(model, near_ratio)  # once, for the assembly and every residual
     correction = magnet_average_correction(model, near_ratio, average_ratio)
     a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near, correction=correction)
-    lu32 = scipy.linalg.lu_factor(a32.T, overwrite_a=True, check_finite=False)
+    lu32 = lu_factor_in_place(a32.T)
     del a32
 
     def solve32(r):
-        return scipy.linalg.lu_solve(lu32, r.astype(np.float32), trans=1, check_finite=False).astype(float)
+        return lu_solve_transposed(lu32, r.astype(np.float32)).astype(float)
 
     x = solve32(b)
     norm_b = np.maximum(np.linalg.norm(b, axis=0), np.finfo(float).tiny)
@@ -348,8 +382,8 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
         x += solve32(r)
     lu32 = None  # free it before the float64 operator
     a64 = assemble_operator(model, near_ratio, near=near, correction=correction)
-    lu = scipy.linalg.lu_factor(a64.T, overwrite_a=True, check_finite=False)
-    x = scipy.linalg.lu_solve(lu, b, trans=1, check_finite=False)
+    lu = lu_factor_in_place(a64.T)
+    x = lu_solve_transposed(lu, b)
     return x[:, 0] if vec else x
 
 
