@@ -6,9 +6,9 @@ import numpy as np
 
 from vehiclemag.commands._output import add_json_flag, print_json
 from vehiclemag.earth_field import DEFAULT_SITE, default_earth_field
-from vehiclemag.field.discretize import Discretization, discretize
+from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.hard_iron_sources import cancellation, remanent_part_fields
-from vehiclemag.field.response import mount_response
+from vehiclemag.field.response import check_points_outside, response_from_solution, vehicle_solution
 from vehiclemag.frames import T_PER_UT, attitude
 from vehiclemag.vehicle import DEFAULT_VEHICLE, resolve_vehicle
 
@@ -47,8 +47,10 @@ def run(args) -> int:
         mount = args.mount or DEFAULT_MOUNT
         point = veh.mount(mount).position_body_m
     disc = Discretization()
-    resp = mount_response(veh, point[None], disc)
-    part_names, part_fields = remanent_part_fields(discretize(veh, disc), point[None], disc.near_ratio)
+    check_points_outside(veh, point[None])  # before any solve
+    sol = vehicle_solution(veh, disc)  # the solved model, cached: the map and the parts' cells
+    resp = response_from_solution(veh, sol, point[None])
+    part_names, part_fields = remanent_part_fields(sol.model, point[None], disc.near_ratio)
     cancel = float(cancellation(part_fields, resp.hard_iron_T)[0]) if part_names else float("nan")
     earth = default_earth_field()
     b_earth_body = attitude(np.radians(args.heading_deg)).inv().apply(np.array(earth.b_world_T))

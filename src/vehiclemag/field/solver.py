@@ -306,7 +306,7 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
 
 #: Orders from which the threaded LU of the OpenBLAS bundled with scipy (0.3.30, scipy
 #: 1.17.1) crashes with SIGSEGV at the start of getrf on this 2-core machine: float32 from
-#: n = 36,550, float64 from 21,470 (bisected with ``benchmarks/probe_lu_threads.py``); the
+#: n = 36,562, float64 from 21,468 (bisected with ``benchmarks/probe_lu_threads.py``); the
 #: same factorization on one BLAS thread runs. From these orders less a 7 % margin,
 #: the dense factorization and its solves run on one BLAS thread (about half the speed)
 #: instead of taking the process down. The presets' default operators (12,500-16,700) and
