@@ -1,8 +1,8 @@
 """Accuracy of every calibration method on the fixed simulated drive (JSON on stdout).
 
-The drive is :func:`vehiclemag.reference_drive.reference_drive` (steady 12 V loads; hatchback, dashboard,
+The drive is :func:`vehiclemag.drive.reference_drive.reference_drive` (steady 12 V loads; hatchback, dashboard,
 calibration loops then town, AK09916, seed 1, 240 s at 100 Hz), calibrated on the first
-30 % and scored on the rest (:func:`vehiclemag.evaluation.evaluate_log`), with tilt from
+30 % and scored on the rest (:func:`vehiclemag.evaluation.evaluate.evaluate_log`), with tilt from
 the accelerometer-and-gyroscope filter (``imu``, the default), from the accelerometer
 alone (low-pass) and, for comparison, from the true attitude.
 
@@ -24,15 +24,15 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     if args.log:
-        from vehiclemag.sensor_log import load_parquet
+        from vehiclemag.sensing.sensor_log import load_parquet
 
         log = load_parquet(args.log)
     else:
-        from vehiclemag.reference_drive import reference_drive
+        from vehiclemag.drive.reference_drive import reference_drive
 
         log = reference_drive()
     t_sim = time.perf_counter() - t0
-    from vehiclemag.evaluation import evaluate_log
+    from vehiclemag.evaluation.evaluate import evaluate_log
 
     out = {"drive": "reference_drive (hatchback, dashboard, calibration_town, AK09916, steady 12 V loads, "
                     "seed 1, 240 s)",

@@ -61,8 +61,8 @@ def _own_cpu_s() -> float:
 
 
 def timed(spec, executor_factory, tmp: Path, label: str) -> dict:
-    from vehiclemag.batch import store
-    from vehiclemag.batch.driver import run_batch
+    from vehiclemag.apps.batch import store
+    from vehiclemag.apps.batch.driver import run_batch
 
     out = tmp / label
     shutil.rmtree(out, ignore_errors=True)
@@ -96,8 +96,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=2, help="interleaved repeats of the three configurations")
     args = ap.parse_args(argv)
 
-    from vehiclemag.batch import runs, spec as spec_mod
-    from vehiclemag.batch.executors import DaskExecutor, LocalExecutor
+    from vehiclemag.apps.batch import runs, spec as spec_mod
+    from vehiclemag.apps.batch.executors import DaskExecutor, LocalExecutor
 
     tmp = Path(tempfile.mkdtemp(prefix="bench_batch_"))
     (tmp / "spec.toml").write_text(spec_text(args.runs))

@@ -18,7 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from _synthetic import make_drive, symmetric_soft_iron  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from vehiclemag.calibration import (EllipseCalibrator, EllipsoidCalibrator,  # noqa: E402
+from vehiclemag.estimation.calibration import (EllipseCalibrator, EllipsoidCalibrator,  # noqa: E402
                                     GnssAidedCalibrator, GyroAidedCalibrator, MagnitudeCalibrator,
                                     OnlineCalibrator, PaperCalibrator)
 

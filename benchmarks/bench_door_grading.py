@@ -30,7 +30,7 @@ import numpy as np
 
 from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.solver import induced_field, solve_vehicle
-from vehiclemag.vehicle import resolve_vehicle
+from vehiclemag.vehicle.description import resolve_vehicle
 
 STEPS = ((0.7, 0.006), (0.49, 0.006), (0.35, 0.006), (0.25, 0.006), (0.18, 0.006), (0.13, 0.004))
 UNIFORM_EDGES_M = (0.08, 0.056, 0.04, 0.028)

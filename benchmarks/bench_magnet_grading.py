@@ -31,7 +31,7 @@ import numpy as np
 
 from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.response import response_from_solution, vehicle_solution
-from vehiclemag.vehicle import resolve_vehicle
+from vehiclemag.vehicle.description import resolve_vehicle
 
 GRADES = (0.7, 0.49, 0.35)
 #: ratios of successive changes above this are too near 1 for an extrapolation

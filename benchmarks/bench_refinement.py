@@ -45,7 +45,7 @@ from dataclasses import replace
 from vehiclemag.field.discretize import Discretization, is_weak_solid
 from vehiclemag.field.hard_iron_sources import cancellation, remanent_part_fields
 from vehiclemag.field.response import response_from_solution, vehicle_solution
-from vehiclemag.vehicle import resolve_vehicle
+from vehiclemag.vehicle.description import resolve_vehicle
 
 
 def main() -> None:

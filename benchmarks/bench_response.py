@@ -24,7 +24,7 @@ import numpy as np
 def _one_preset(name: str, queue) -> None:
     from vehiclemag.field.discretize import Discretization
     from vehiclemag.field.response import cabin_grid, response_from_solution, vehicle_solution
-    from vehiclemag.vehicle import resolve_vehicle
+    from vehiclemag.vehicle.description import resolve_vehicle
 
     t0 = time.perf_counter()
     veh = resolve_vehicle(name)

@@ -23,14 +23,14 @@ import time
 
 import numpy as np
 
-from vehiclemag import scenarios
-from vehiclemag.disturbances import TrafficModel
+from vehiclemag.drive import scenarios
+from vehiclemag.sensing.disturbances import TrafficModel
 from vehiclemag.field.response import mount_response, vehicle_solution
-from vehiclemag.mount import resolve_mount
-from vehiclemag.resample import drive_trajectory
-from vehiclemag.simulate import SimulationOptions, simulate
-from vehiclemag.sumo import RouteEnd, SumoOptions
-from vehiclemag.vehicle import resolve_vehicle
+from vehiclemag.vehicle.mount import resolve_mount
+from vehiclemag.drive.resample import drive_trajectory
+from vehiclemag.sensing.simulate import SimulationOptions, simulate
+from vehiclemag.drive.sumo import RouteEnd, SumoOptions
+from vehiclemag.vehicle.description import resolve_vehicle
 
 DURATION_S = 3600.0
 RATE_HZ = 100.0

@@ -18,11 +18,11 @@ import time
 
 import numpy as np
 
-from vehiclemag import scenarios
+from vehiclemag.drive import scenarios
 from vehiclemag.frames import wrap_pi
-from vehiclemag.georef import geodesic_azimuth_rad
-from vehiclemag.resample import drive_trajectory
-from vehiclemag.sumo import RouteEnd, SumoOptions
+from vehiclemag.drive.georef import geodesic_azimuth_rad
+from vehiclemag.drive.resample import drive_trajectory
+from vehiclemag.drive.sumo import RouteEnd, SumoOptions
 
 
 def one_hour_drive():

@@ -33,7 +33,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "src"))
 
-from vehiclemag.demand import (  # noqa: E402
+from vehiclemag.drive.demand import (  # noqa: E402
     random_ego_route,
     random_trips,
     sumo_binary,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vehiclemag.trajectory import Trajectory
+from vehiclemag.drive.trajectory import Trajectory
 
 
 def circle_drive(n=6000, rate_hz=100.0, speed=8.0, radius=30.0, pitch_amp=0.03, roll_amp=0.02,

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vehiclemag.calibration import CalibrationData
+from vehiclemag.estimation.calibration import CalibrationData
 from vehiclemag.frames import attitude
 
 G_MPS2 = 9.80665

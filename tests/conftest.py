@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from vehiclemag.demand import EGO_VTYPE_XML, sumo_binary
+from vehiclemag.drive.demand import EGO_VTYPE_XML, sumo_binary
 
 
 @pytest.fixture(scope="session")
@@ -49,7 +49,7 @@ def _session_cache(tmp_path_factory):
 def reference_drive_log(_session_cache):
     """The fixed simulated drive of the accuracy checks (one per test session; the first
     hatchback solve takes ~30-120 s)."""
-    from vehiclemag.reference_drive import reference_drive
+    from vehiclemag.drive.reference_drive import reference_drive
 
     return reference_drive()
 

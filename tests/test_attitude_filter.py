@@ -1,4 +1,4 @@
-"""The accelerometer-and-gyroscope tilt filter (vehiclemag.attitude_filter).
+"""The accelerometer-and-gyroscope tilt filter (vehiclemag.estimation.tilt).
 
 References: the true gravity direction of a synthetic rocking turntable (exact rotation
 kinematics), and the truth columns of the fixed simulated drive."""
@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from vehiclemag.attitude_filter import TiltFilterSettings, gravity_from_imu, up_rate_bias
+from vehiclemag.estimation.tilt import TiltFilterSettings, gravity_from_imu, up_rate_bias
 from vehiclemag.errors import InputError
-from vehiclemag.evaluation import gravity_parts
+from vehiclemag.evaluation.evaluate import gravity_parts
 
 G0 = 9.80665
 
@@ -64,7 +64,7 @@ def test_turntable_tracks_roll_and_recovers_bias():
 def test_without_gyro_information_the_lowpass_smears_the_roll():
     # the same platform through the accelerometer-only low-pass (tau 5 s): it loses most
     # of the 8 s roll, the filter above does not
-    from vehiclemag.heading import gravity_dir_from_specific_force
+    from vehiclemag.estimation.heading import gravity_dir_from_specific_force
 
     t, f, _, down = _turntable()
     g = gravity_dir_from_specific_force(t, f, tau_s=5.0)

@@ -6,7 +6,7 @@ import os
 
 import pytest
 
-from vehiclemag.batch.executors import LocalExecutor, WorkerLost, make_executor
+from vehiclemag.apps.batch.executors import LocalExecutor, WorkerLost, make_executor
 from vehiclemag.errors import InputError
 
 
@@ -37,10 +37,10 @@ def test_two_workers_solving_one_vehicle_leave_one_valid_cache_entry(tmp_path, m
     from pathlib import Path
 
     from vehiclemag import cache
-    from vehiclemag.batch.driver import _prepare
+    from vehiclemag.apps.batch.driver import _prepare
     from vehiclemag.field.response import _solution_key
     from vehiclemag.field.discretize import Discretization
-    from vehiclemag.vehicle import load_vehicle
+    from vehiclemag.vehicle.description import load_vehicle
 
     monkeypatch.setenv("VEHICLEMAG_CACHE", str(tmp_path))  # inherited by the spawned workers
     toml = Path(__file__).parent / "data" / "batch" / "tiny_vehicle.toml"
@@ -60,7 +60,7 @@ def _square(x):
 
 def test_dask_local_cluster_executor():
     pytest.importorskip("dask.distributed")
-    from vehiclemag.batch.executors import DaskExecutor
+    from vehiclemag.apps.batch.executors import DaskExecutor
 
     with make_executor(dask_local=1) as ex:
         assert isinstance(ex, DaskExecutor) and ex.describe() == {"executor": "dask-local", "workers": 1}

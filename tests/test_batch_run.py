@@ -13,11 +13,11 @@ from pathlib import Path
 
 import pytest
 
-from vehiclemag.batch import runs, spec, store
-from vehiclemag.batch.driver import run_batch
-from vehiclemag.batch.executors import LocalExecutor
-from vehiclemag.batch.report import summarize
-from vehiclemag.cli import main
+from vehiclemag.apps.batch import runs, spec, store
+from vehiclemag.apps.batch.driver import run_batch
+from vehiclemag.apps.batch.executors import LocalExecutor
+from vehiclemag.apps.batch.report import summarize
+from vehiclemag.apps.cli import main
 from vehiclemag.errors import InputError
 
 DATA = Path(__file__).parent / "data" / "batch"
@@ -84,7 +84,7 @@ def test_dask_cluster_gives_identical_rows(pool_out, tmp_path, capsys):
 def test_sigkill_then_resume_gives_every_run_once(pool_out, tmp_path):
     out = tmp_path / "killed"
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]))
-    cmd = [sys.executable, "-m", "vehiclemag.cli", "batch", "run", str(DATA / "tiny_batch.toml"), "--out", str(out),
+    cmd = [sys.executable, "-m", "vehiclemag.apps.cli", "batch", "run", str(DATA / "tiny_batch.toml"), "--out", str(out),
            "--workers", "1", "--flush-s", "0", "--no-progress"]
     proc = subprocess.Popen(cmd, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from vehiclemag.batch import runs, spec
-from vehiclemag.cli import main
+from vehiclemag.apps.batch import runs, spec
+from vehiclemag.apps.cli import main
 from vehiclemag.errors import InputError
 
 DATA = Path(__file__).parent / "data" / "batch"

@@ -4,9 +4,9 @@ import numpy as np
 from _synthetic import R_BODY_FROM_PHONE_FLAT, make_drive, symmetric_soft_iron
 from scipy.spatial.transform import Rotation
 
-from vehiclemag.calibration import GnssAlignedCalibrator, MagnitudeCalibrator, align_heading_gnss
-from vehiclemag.heading import heading_from_field
-from vehiclemag.metrics import heading_error_stats_deg
+from vehiclemag.estimation.calibration import GnssAlignedCalibrator, MagnitudeCalibrator, align_heading_gnss
+from vehiclemag.estimation.heading import heading_from_field
+from vehiclemag.evaluation.metrics import heading_error_stats_deg
 
 
 def _yaw_deg(R):

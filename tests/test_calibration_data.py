@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from vehiclemag.calibration import CalibrationData, CalibrationRefusedError, CalibrationResult
+from vehiclemag.estimation.calibration import CalibrationData, CalibrationRefusedError, CalibrationResult
 from vehiclemag.errors import InputError
 
 

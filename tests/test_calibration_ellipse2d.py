@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from _synthetic import make_drive, symmetric_soft_iron
 
-from vehiclemag.calibration import EllipseCalibrator, fit_ellipse_2d
-from vehiclemag.heading import heading_from_field
-from vehiclemag.metrics import hard_iron_error_uT, heading_error_stats_deg, soft_iron_error_uT
+from vehiclemag.estimation.calibration import EllipseCalibrator, fit_ellipse_2d
+from vehiclemag.estimation.heading import heading_from_field
+from vehiclemag.evaluation.metrics import hard_iron_error_uT, heading_error_stats_deg, soft_iron_error_uT
 
 
 def _circle_data(rng, n, sigma, W2, c2, r=30e-6, arc=2 * np.pi):

@@ -5,8 +5,8 @@ import pytest
 from _synthetic import make_drive, symmetric_soft_iron
 from scipy.spatial.transform import Rotation
 
-from vehiclemag.calibration import EllipsoidCalibrator, fit_ellipsoid_3d
-from vehiclemag.metrics import hard_iron_error_uT, soft_iron_error_uT
+from vehiclemag.estimation.calibration import EllipsoidCalibrator, fit_ellipsoid_3d
+from vehiclemag.evaluation.metrics import hard_iron_error_uT, soft_iron_error_uT
 
 
 def _tumbling(rng, n=3600, **kw):

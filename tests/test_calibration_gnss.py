@@ -4,10 +4,10 @@ import numpy as np
 from _synthetic import R_BODY_FROM_PHONE_FLAT, make_drive, symmetric_soft_iron
 from scipy.spatial.transform import Rotation
 
-from vehiclemag.calibration import GnssAidedCalibrator, earth_field_level_T
+from vehiclemag.estimation.calibration import GnssAidedCalibrator, earth_field_level_T
 from vehiclemag.frames import attitude
-from vehiclemag.heading import heading_from_field
-from vehiclemag.metrics import heading_error_stats_deg
+from vehiclemag.estimation.heading import heading_from_field
+from vehiclemag.evaluation.metrics import heading_error_stats_deg
 
 
 def test_level_reference_matches_frames():

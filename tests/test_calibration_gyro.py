@@ -1,4 +1,4 @@
-"""Gyroscope-aided planar calibration (vehiclemag.calibration.gyro_aided) on synthetic drives
+"""Gyroscope-aided planar calibration (vehiclemag.estimation.calibration.gyro_aided) on synthetic drives
 with known parameters (tests/_synthetic.py: ``b = W b_earth + c + noise``) and a gyroscope
 with a known bias and scale error."""
 
@@ -7,9 +7,9 @@ from dataclasses import replace
 import numpy as np
 from _synthetic import make_drive, symmetric_soft_iron
 
-from vehiclemag.calibration import EllipseCalibrator, GnssAlignedCalibrator
-from vehiclemag.calibration import GyroAidedCalibrator, fit_planar_known_angles, relative_heading
-from vehiclemag.heading import heading_from_field
+from vehiclemag.estimation.calibration import EllipseCalibrator, GnssAlignedCalibrator
+from vehiclemag.estimation.calibration import GyroAidedCalibrator, fit_planar_known_angles, relative_heading
+from vehiclemag.estimation.heading import heading_from_field
 
 BIAS = 0.02  # rad/s (1.15°/s, a phone gyroscope's turn-on offset)
 SCALE = 0.01  # +1 % on the axis about the vertical

@@ -4,9 +4,9 @@ import numpy as np
 from _synthetic import make_drive, symmetric_soft_iron
 from scipy.spatial.transform import Rotation
 
-from vehiclemag.calibration import MagnitudeCalibrator
-from vehiclemag.heading import heading_from_field
-from vehiclemag.metrics import hard_iron_error_uT, heading_error_stats_deg, soft_iron_error_uT
+from vehiclemag.estimation.calibration import MagnitudeCalibrator
+from vehiclemag.estimation.heading import heading_from_field
+from vehiclemag.evaluation.metrics import hard_iron_error_uT, heading_error_stats_deg, soft_iron_error_uT
 
 
 def test_3d_form_recovers_parameters():

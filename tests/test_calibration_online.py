@@ -3,7 +3,7 @@
 import numpy as np
 from _synthetic import make_drive, symmetric_soft_iron
 
-from vehiclemag.calibration import EllipseCalibrator, OnlineCalibrator
+from vehiclemag.estimation.calibration import EllipseCalibrator, OnlineCalibrator
 
 
 def _circling(rng, n, c, deg_per_s=18.0, dt=0.1, sigma=0.3e-6):

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from _synthetic import make_drive, symmetric_soft_iron
 
-from vehiclemag.calibration import PaperCalibrator, paper_fit
-from vehiclemag.metrics import hard_iron_error_uT, soft_iron_error_per_axis_uT, soft_iron_error_uT
+from vehiclemag.estimation.calibration import PaperCalibrator, paper_fit
+from vehiclemag.evaluation.metrics import hard_iron_error_uT, soft_iron_error_per_axis_uT, soft_iron_error_uT
 
 
 def _ellipse(n, semi_major, semi_minor, angle_rad, centre, rng=None, sigma=0.0):

@@ -6,8 +6,8 @@ import json
 
 import numpy as np
 
-from vehiclemag.cli import main
-from vehiclemag.sensor_log import load_parquet
+from vehiclemag.apps.cli import main
+from vehiclemag.sensing.sensor_log import load_parquet
 
 
 def _json(capsys, argv):

@@ -5,9 +5,9 @@ import json
 
 import pytest
 
-from vehiclemag import cli
-from vehiclemag.commands import routes, trajectory
-from vehiclemag.trajectory import load_parquet
+from vehiclemag.apps import cli
+from vehiclemag.apps.commands import routes, trajectory
+from vehiclemag.drive.trajectory import load_parquet
 
 
 def _main(argv):
@@ -20,8 +20,8 @@ def _main(argv):
 
 
 def test_registered_in_cli():
-    assert "vehiclemag.commands.routes" in cli.COMMAND_MODULES
-    assert "vehiclemag.commands.trajectory" in cli.COMMAND_MODULES
+    assert "vehiclemag.apps.commands.routes" in cli.COMMAND_MODULES
+    assert "vehiclemag.apps.commands.trajectory" in cli.COMMAND_MODULES
 
 
 def test_routes_json_lists_scenarios(capsys):
@@ -48,7 +48,7 @@ def test_trajectory_writes_parquet_and_summary(tmp_path, capsys):
 
 
 def test_trajectory_on_user_net_with_random_ego(tmp_path, capsys):
-    from vehiclemag import scenarios
+    from vehiclemag.drive import scenarios
 
     net = scenarios.get("grid_town").net_file
     out = tmp_path / "u.parquet"
@@ -60,7 +60,7 @@ def test_trajectory_on_user_net_with_random_ego(tmp_path, capsys):
 
 
 def test_trajectory_needs_anchor_for_unprojected_net(tmp_path):
-    from vehiclemag import scenarios
+    from vehiclemag.drive import scenarios
     from vehiclemag.errors import InputError
 
     net = scenarios.get("grid_town").net_file

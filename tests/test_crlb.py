@@ -1,10 +1,10 @@
-"""Cramér-Rao bounds (vehiclemag.crlb) against closed forms and Monte Carlo."""
+"""Cramér-Rao bounds (vehiclemag.estimation.crlb) against closed forms and Monte Carlo."""
 
 import numpy as np
 import pytest
 
-from vehiclemag.calibration import fit_ellipse_2d
-from vehiclemag.crlb import crlb_hard_iron, crlb_heading
+from vehiclemag.estimation.calibration import fit_ellipse_2d
+from vehiclemag.estimation.crlb import crlb_hard_iron, crlb_heading
 
 
 def _field(n, r=30e-6, rng=None):

@@ -3,8 +3,8 @@
 from xml.etree import ElementTree as ET
 
 
-from vehiclemag import scenarios
-from vehiclemag.demand import random_ego_route, random_trips, route_has_u_turn
+from vehiclemag.drive import scenarios
+from vehiclemag.drive.demand import random_ego_route, random_trips, route_has_u_turn
 
 
 def test_random_ego_route_is_seeded_long_and_u_turn_free():

@@ -1,4 +1,4 @@
-"""The traffic dipole field (vehiclemag.disturbances.traffic_field_world) against a per-neighbour
+"""The traffic dipole field (vehiclemag.sensing.disturbances.traffic_field_world) against a per-neighbour
 loop of the module's formula: r from the mount to the neighbour centre (grid -> ENU by the
 meridian convergence), m = Rz(pi/2 - psi) (m_r + K Rz(pi/2 - psi)^T B_earth) times the class
 scale, B = mu0 / (4 pi d^3) (3 r_hat (r_hat . m) - m) with d = max(|r|, MIN_DISTANCE_M)."""
@@ -10,7 +10,7 @@ from dataclasses import replace
 import numpy as np
 
 from tests._drives import circle_drive
-from vehiclemag.disturbances import CLASS_SCALE, MIN_DISTANCE_M, TrafficModel, neighbour_scale, \
+from vehiclemag.sensing.disturbances import CLASS_SCALE, MIN_DISTANCE_M, TrafficModel, neighbour_scale, \
     traffic_field_world
 from vehiclemag.frames import MU0
 

@@ -17,7 +17,7 @@ import datetime as dt
 import numpy as np
 import pytest
 
-from vehiclemag.earth_field import EarthField, decimal_year, igrf
+from vehiclemag.sensing.earth_field import EarthField, decimal_year, igrf
 from vehiclemag.errors import InputError
 
 # year, h_km, lat, lon, D, I, X, Y, Z, F  (rows of WMM2025_FINAL_TEST_VALUES.txt)
@@ -83,7 +83,7 @@ def test_igrf_with_coefficients_read_once_equals_ppigrf(when):
     # ppigrf.igrf's numbers (between epochs, on an epoch, near the end of validity)
     import ppigrf
 
-    from vehiclemag.earth_field import _igrf_enu_nT
+    from vehiclemag.sensing.earth_field import _igrf_enu_nT
 
     rng = np.random.default_rng(0)
     lon, lat, h_km = rng.uniform(-180, 180, 300), rng.uniform(-89.9, 89.9, 300), rng.uniform(0, 10, 300)

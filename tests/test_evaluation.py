@@ -8,15 +8,15 @@ import json
 import numpy as np
 import pytest
 
-import vehiclemag.evaluation as ev_mod
+import vehiclemag.evaluation.evaluate as ev_mod
 from tests._drives import circle_drive
 from tests._io_data import SENSORLOGGER_CSV
-from vehiclemag.calibration import EllipseCalibrator
-from vehiclemag.earth_field import EarthField
+from vehiclemag.estimation.calibration import EllipseCalibrator
+from vehiclemag.sensing.earth_field import EarthField
 from vehiclemag.errors import InputError
-from vehiclemag.evaluation import METRIC_KEYS, evaluate_log, noise_sigma_from_readings, resolve_methods
+from vehiclemag.evaluation.evaluate import METRIC_KEYS, evaluate_log, noise_sigma_from_readings, resolve_methods
 from vehiclemag.io import load_log
-from vehiclemag.simulate import simulate
+from vehiclemag.sensing.simulate import simulate
 
 EF = EarthField.constant(50e-6, np.radians(12.0), np.radians(65.0))
 
@@ -78,7 +78,7 @@ def test_train_test_separation(level_log, monkeypatch):
     assert ev.n_train + ev.n_test == len(level_log) and ev.samples == ev.n_test
     assert ev.t_split_s == pytest.approx(0.4 * (level_log.mag.t_s[-1] - level_log.mag.t_s[0]), abs=0.02)
     # readings of the test part do not change the fit: same parameter errors with the test part disturbed
-    from vehiclemag.sensor_log import SensorLog, Stream
+    from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
     b = np.array(level_log.mag["b_T"])
     b[level_log.mag.t_s >= ev.t_split_s] += 5e-6

@@ -1,5 +1,5 @@
 """CI checks on calibration accuracy: every method on the fixed simulated drive
-(:mod:`vehiclemag.reference_drive`: hatchback, dashboard, calibration loops then town,
+(:mod:`vehiclemag.drive.reference_drive`: hatchback, dashboard, calibration loops then town,
 AK09916, seed 1, 240 s), calibrated on the first 30 % and scored on the rest."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ import json
 
 import pytest
 
-from vehiclemag.cli import main
-from vehiclemag.evaluation import DEFAULT_METHODS, METRIC_KEYS, evaluate_log
+from vehiclemag.apps.cli import main
+from vehiclemag.evaluation.evaluate import DEFAULT_METHODS, METRIC_KEYS, evaluate_log
 
 
 @pytest.fixture(scope="module")

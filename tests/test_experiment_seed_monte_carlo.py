@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from vehiclemag.errors import InputError
-from vehiclemag.experiments.config import load_config
-from vehiclemag.experiments.runner import run_experiment
-from vehiclemag.experiments.seed_monte_carlo import COLUMNS, load_paper_table
+from vehiclemag.apps.experiments.config import load_config
+from vehiclemag.apps.experiments.runner import run_experiment
+from vehiclemag.apps.experiments.seed_monte_carlo import COLUMNS, load_paper_table
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "experiments" / "paper_table1.csv"

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vehiclemag.experiments.runner import run_experiment
+from vehiclemag.apps.experiments.runner import run_experiment
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "tests" / "data" / "small-vehicle" / "small.toml"
@@ -134,7 +134,7 @@ def test_demo_cli_small_vehicle(tmp_path):
 
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT / "src"), str(ROOT)]))
     out = tmp_path / "demo"
-    p = subprocess.run([sys.executable, "-m", "vehiclemag.cli", "demo", "--vehicle", str(SMALL), "--duration",
+    p = subprocess.run([sys.executable, "-m", "vehiclemag.apps.cli", "demo", "--vehicle", str(SMALL), "--duration",
                         "300", "--rate", "20", "--train-fraction", "0.4", "--out", str(out), "--json"], capture_output=True, text=True, env=env, timeout=300)
     assert p.returncode == 0, p.stderr
     doc = json.loads(p.stdout)

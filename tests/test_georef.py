@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from vehiclemag.errors import InputError
-from vehiclemag.georef import NetGeoref, geodesic_azimuth_rad
-from vehiclemag import scenarios
+from vehiclemag.drive.georef import NetGeoref, geodesic_azimuth_rad
+from vehiclemag.drive import scenarios
 
 
 @pytest.mark.parametrize("name,expect_sign", [("braunschweig", +1), ("berlin_a10", -1)])

@@ -5,8 +5,8 @@ import pytest
 from _synthetic import G_MPS2, make_drive
 
 from vehiclemag.frames import wrap_pi
-from vehiclemag.heading import gravity_dir_from_specific_force, heading_from_field
-from vehiclemag.metrics import (hard_iron_error_uT, heading_error_stats_deg, heading_errors_rad,
+from vehiclemag.estimation.heading import gravity_dir_from_specific_force, heading_from_field
+from vehiclemag.evaluation.metrics import (hard_iron_error_uT, heading_error_stats_deg, heading_errors_rad,
                                 soft_iron_error_per_axis_uT, soft_iron_error_uT)
 
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tests._io_data import ANDROID_DIR, IOS_DIR, copy_with
-from vehiclemag.calibration import EllipsoidCalibrator, MagnitudeCalibrator
+from vehiclemag.estimation.calibration import EllipsoidCalibrator, MagnitudeCalibrator
 from vehiclemag.errors import InputError
 from vehiclemag.io.android_text import load_android_text, load_ios_text
 

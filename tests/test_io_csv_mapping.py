@@ -8,7 +8,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from tests._io_data import QMC_CSV, QMC_PARAMS, QMC_TOML, copy_with
-from vehiclemag.calibration import EllipsoidCalibrator
+from vehiclemag.estimation.calibration import EllipsoidCalibrator
 from vehiclemag.errors import InputError
 from vehiclemag.io.csv_mapping import load_mapped_csv, read_mapping
 

@@ -8,7 +8,7 @@ from scipy.spatial.transform import Rotation
 
 from tests._io_data import ANDROID_DIR, SENSORLOGGER_CSV
 from vehiclemag.io import estimate_mount_orientation, load_log
-from vehiclemag.sensor_log import SensorLog, Stream
+from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
 
 @pytest.fixture(scope="module")

@@ -45,7 +45,7 @@ def test_to_calibration_data(log):
 
 
 def test_parquet_round_trip(log, tmp_path):
-    from vehiclemag.sensor_log import load_parquet
+    from vehiclemag.sensing.sensor_log import load_parquet
 
     assert load_parquet(log.save_parquet(tmp_path / "d.parquet")) == log
 

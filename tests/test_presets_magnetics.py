@@ -11,12 +11,12 @@ import json
 import numpy as np
 import pytest
 
-from vehiclemag import cli
-from vehiclemag.earth_field import default_earth_field
+from vehiclemag.apps import cli
+from vehiclemag.sensing.earth_field import default_earth_field
 from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.response import mount_response, vehicle_solution
 from vehiclemag.frames import attitude
-from vehiclemag.vehicle import resolve_vehicle
+from vehiclemag.vehicle.description import resolve_vehicle
 
 
 @pytest.fixture(scope="module")

@@ -12,9 +12,9 @@ References are geometric facts checked by hand:
 import numpy as np
 import pytest
 
-from vehiclemag import resample as rs
-from vehiclemag.georef import NetGeoref
-from vehiclemag.sumo import FRONT_OVERHANG_M, RawDrive, SumoOptions
+from vehiclemag.drive import resample as rs
+from vehiclemag.drive.georef import NetGeoref
+from vehiclemag.drive.sumo import FRONT_OVERHANG_M, RawDrive, SumoOptions
 
 
 def _raw(x, y, angle_rad, v, dt=0.1, z=None):

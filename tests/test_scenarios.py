@@ -2,7 +2,7 @@
 
 import pytest
 
-from vehiclemag import scenarios
+from vehiclemag.drive import scenarios
 from vehiclemag.errors import InputError
 from vehiclemag.resources import routes_dir
 

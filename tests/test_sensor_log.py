@@ -8,9 +8,9 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from vehiclemag.calibration.data import CalibrationData
+from vehiclemag.estimation.calibration.data import CalibrationData
 from vehiclemag.errors import InputError
-from vehiclemag.sensor_log import SensorLog, Stream, load_parquet
+from vehiclemag.sensing.sensor_log import SensorLog, Stream, load_parquet
 
 
 def _log(n=50, truth=True):
@@ -109,7 +109,7 @@ def test_to_calibration_data():
 
 
 def test_gnss_course_interpolated_on_the_circle():
-    from vehiclemag.sensor_log import _gnss_on_clock
+    from vehiclemag.sensing.sensor_log import _gnss_on_clock
 
     g = Stream("gnss", {"t_s": np.array([0.0, 1.0, 2.0, 5.0]), "fix": np.ones(4, bool),
                         "speed_mps": np.array([10.0, 12.0, 12.0, 12.0]),

@@ -1,4 +1,4 @@
-"""Shared three-axis helpers (vehiclemag.sensors._triad) and the inertial drive: values against
+"""Shared three-axis helpers (vehiclemag.sensing.sensors._triad) and the inertial drive: values against
 the plain numpy / scipy expressions they replace."""
 
 from __future__ import annotations
@@ -8,10 +8,10 @@ import pytest
 
 from tests._drives import circle_drive
 from vehiclemag.frames import attitude
-from vehiclemag.sensors import SUITES
-from vehiclemag.sensors._triad import BLOCK_ROWS, Attitude, apply, apply_transpose, cos_sin, output_stage, \
+from vehiclemag.sensing.sensors import SUITES
+from vehiclemag.sensing.sensors._triad import BLOCK_ROWS, Attitude, apply, apply_transpose, cos_sin, output_stage, \
     rows_matmul
-from vehiclemag.sensors.inertial import G0, angular_rate_body, specific_force_body
+from vehiclemag.sensing.sensors.inertial import G0, angular_rate_body, specific_force_body
 
 
 def test_cos_sin_matches_numpy():

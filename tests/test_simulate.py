@@ -11,17 +11,17 @@ from scipy.spatial.transform import Rotation
 
 from tests._drives import circle_drive
 from tests._vehicles import circuit, component, mount, sphere, vehicle
-from vehiclemag.disturbances import CURRENT_MODELS, STEADY_CURRENTS, TOGGLING_CURRENTS, Constant, Cranking, \
+from vehiclemag.sensing.disturbances import CURRENT_MODELS, STEADY_CURRENTS, TOGGLING_CURRENTS, Constant, Cranking, \
     CurrentModel, LoadSteps, Powertrain, Switching, TrafficModel, Traction, resolve_currents, \
     circuit_currents
-from vehiclemag.earth_field import EarthField
+from vehiclemag.sensing.earth_field import EarthField
 from vehiclemag.field.response import mount_response
 from vehiclemag.frames import MU0, attitude, wrap_pi
-from vehiclemag.heading import heading_from_field
-from vehiclemag.mount import ORIENTATIONS, resolve_mount
-from vehiclemag.sensors import SUITES
-from vehiclemag.sensors._triad import Attitude
-from vehiclemag.simulate import SimulationOptions, free_space_response, simulate
+from vehiclemag.estimation.heading import heading_from_field
+from vehiclemag.vehicle.mount import ORIENTATIONS, resolve_mount
+from vehiclemag.sensing.sensors import SUITES
+from vehiclemag.sensing.sensors._triad import Attitude
+from vehiclemag.sensing.simulate import SimulationOptions, free_space_response, simulate
 
 EF = EarthField.constant(50e-6, np.radians(12.0), np.radians(65.0))
 
@@ -158,7 +158,7 @@ def test_same_seed_identical_different_seed_differs(small, tmp_path):
     d = simulate(v, "dashboard", traj, "AK09916", seed=7, earth_field=EF, response=resp,
                  options=SimulationOptions(gnss=False))
     assert np.array_equal(d.mag["b_T"], a.mag["b_T"]) and d.gnss is None
-    from vehiclemag.sensor_log import load_parquet
+    from vehiclemag.sensing.sensor_log import load_parquet
     assert load_parquet(a.save_parquet(tmp_path / "a.parquet")) == a
 
 

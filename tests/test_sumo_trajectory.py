@@ -4,13 +4,13 @@ import numpy as np
 import pytest
 
 from conftest import write_routes
-from vehiclemag import scenarios
+from vehiclemag.drive import scenarios
 from vehiclemag.errors import InputError
 from vehiclemag.frames import wrap_pi
-from vehiclemag.georef import geodesic_azimuth_rad
-from vehiclemag.resample import LAT_ACCEL_MAX_MPS2, YAW_RATE_MAX_RPS, drive_trajectory, resample
-from vehiclemag.sumo import EgoNotDeparted, OnTeleport, RouteEnd, SumoOptions, SumoSession, drive
-from vehiclemag.trajectory import heading_coverage, load_parquet, save_parquet
+from vehiclemag.drive.georef import geodesic_azimuth_rad
+from vehiclemag.drive.resample import LAT_ACCEL_MAX_MPS2, YAW_RATE_MAX_RPS, drive_trajectory, resample
+from vehiclemag.drive.sumo import EgoNotDeparted, OnTeleport, RouteEnd, SumoOptions, SumoSession, drive
+from vehiclemag.drive.trajectory import heading_coverage, load_parquet, save_parquet
 
 ANCHOR = (9.0, 50.0)
 

@@ -7,7 +7,7 @@ import pytest
 import trimesh
 
 from vehiclemag.errors import GeometryError, InputError
-from vehiclemag.vehicle import load_vehicle, resolve_vehicle
+from vehiclemag.vehicle.description import load_vehicle, resolve_vehicle
 
 
 def write_vehicle(tmp_path, components: str, extra: str = "", meshes=None):

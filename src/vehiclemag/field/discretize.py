@@ -35,7 +35,7 @@ from scipy import sparse
 from vehiclemag.errors import InputError
 from vehiclemag.field.cell_overlaps import OverlapReport, resolve_overlaps
 from vehiclemag.frames import MU0
-from vehiclemag.vehicle import Component, Vehicle
+from vehiclemag.vehicle.description import Component, Vehicle
 
 
 @dataclass(frozen=True)

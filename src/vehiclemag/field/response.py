@@ -25,7 +25,7 @@ from vehiclemag.errors import InputError
 from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Cells, Discretization, Model, Sheets
 from vehiclemag.field.solver import VehicleSolution, induced_field, solve_vehicle
-from vehiclemag.vehicle import Vehicle
+from vehiclemag.vehicle.description import Vehicle
 
 
 @dataclass(frozen=True)
@@ -154,11 +154,11 @@ def physics_source_hash() -> str:
     and the materials): part of every solution and response cache key, so a change to the
     discretization or the solver never serves a result computed by the old code (the
     package version alone missed such changes between releases)."""
-    import vehiclemag.materials
+    import vehiclemag.vehicle.materials
     from vehiclemag import field
 
     h = hashlib.sha256()
-    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [Path(vehiclemag.materials.__file__)]
+    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [Path(vehiclemag.vehicle.materials.__file__)]
     for path in paths:
         h.update(path.name.encode())
         h.update(path.read_bytes())

@@ -39,7 +39,7 @@ from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, ne
 from vehiclemag.field.magnet_averaging import magnet_average_correction
 from vehiclemag.field.sheet import charge_field, dof_field_matrix
 from vehiclemag.frames import MU0
-from vehiclemag.vehicle import Vehicle
+from vehiclemag.vehicle.description import Vehicle
 
 #: Observer points per assembly chunk x sources: bounds the temporaries to ~150 MB.
 _PAIRS_PER_CHUNK = 300_000

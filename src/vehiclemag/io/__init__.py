@@ -1,4 +1,4 @@
-"""Log import: every importer produces a :class:`vehiclemag.sensor_log.SensorLog`.
+"""Log import: every importer produces a :class:`vehiclemag.sensing.sensor_log.SensorLog`.
 
 :func:`load_log` reads any known format (detected from the contents when not given),
 :data:`KNOWN_FORMATS` lists them; a mapping TOML describes any other delimited log

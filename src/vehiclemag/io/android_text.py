@@ -46,7 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from vehiclemag.errors import InputError
-from vehiclemag.sensor_log import SensorLog, Stream
+from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
 from ._table import G0_MPS2, check_increasing, read_delimited
 

@@ -66,7 +66,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from vehiclemag.errors import InputError
-from vehiclemag.sensor_log import SensorLog, Stream
+from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
 from ._table import (positions_deg, ACC_UNITS, ANGLE_UNITS, GYRO_UNITS, MAG_UNITS, SPEED_UNITS, TIME_UNITS,
                      check_increasing, read_delimited, unit_factor)

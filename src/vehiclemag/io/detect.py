@@ -31,7 +31,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from vehiclemag.errors import InputError
-from vehiclemag.sensor_log import load_parquet
+from vehiclemag.sensing.sensor_log import load_parquet
 
 from . import sensorlogger
 from .android_text import field_count, load_android_text, load_ios_text, recording_folder
@@ -111,7 +111,7 @@ def detect_format(path) -> str:
 
 
 def load_log(path, format=None):
-    """Read a log into a :class:`~vehiclemag.sensor_log.SensorLog`.
+    """Read a log into a :class:`~vehiclemag.sensing.sensor_log.SensorLog`.
 
     ``format``: None (detect from the contents), a key of :data:`KNOWN_FORMATS`, or
     the path of a mapping TOML (:mod:`vehiclemag.io.csv_mapping`).

@@ -47,7 +47,7 @@ from pathlib import Path
 import numpy as np
 
 from vehiclemag.errors import InputError
-from vehiclemag.sensor_log import SensorLog, Stream
+from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
 from ._table import check_increasing, positions_deg, read_delimited
 

@@ -1,0 +1,67 @@
+"""``vehiclemag calibrate LOG --method NAME``: fit one calibrator on a whole log."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from vehiclemag.apps.commands._output import _default, add_json_flag, print_json
+
+
+def _format_arg(p) -> None:
+    p.add_argument("--format", metavar="NAME|MAPPING.toml",
+                   help="log format (default: detected): vehiclemag-parquet, sensorlogger, android-text, ios-text, "
+                        "or a mapping TOML")
+
+
+def register(sub) -> None:
+    from vehiclemag.evaluation.evaluate import METHODS
+
+    p = sub.add_parser("calibrate", help="fit one calibration method on a log and print/write the result")
+    p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
+    _format_arg(p)
+    p.add_argument("--method", metavar="NAME", required=True, help=f"one of {', '.join(METHODS)}")
+    p.add_argument("--out", metavar="RESULT.json", help="write the result as JSON")
+    add_json_flag(p)
+    p.set_defaults(func=run)
+
+
+def result_dict(name: str, res) -> dict:
+    """The CLI's JSON of a CalibrationResult (µT at this edge)."""
+    usable = res.usable
+    return {"method": name, "calibrator": res.method, "status": res.status, "reason": res.reason,
+            "output_frame": res.output_frame,
+            "soft_iron_inv": np.asarray(res.soft_iron_inv).tolist() if usable else None,
+            "hard_iron_uT": (np.asarray(res.hard_iron_T) * 1e6).tolist() if usable else None,
+            "diagnostics": None if res.diagnostics is None else res.diagnostics.as_dict()}
+
+
+def run(args) -> int:
+    from vehiclemag.evaluation.evaluate import make_calibrator
+    from vehiclemag.io.detect import load_log
+
+    log = load_log(args.log, format=args.format)
+    data = log.to_calibration_data()
+    cal = make_calibrator(args.method)
+    res = cal.fit(data).result_
+    out = result_dict(args.method, res)
+    if args.out:
+        Path(args.out).write_text(json.dumps(out, default=_default, allow_nan=False, indent=2) + "\n")
+    if args.json:
+        print_json(out)
+        return 0
+    print(f"{args.method} ({res.method}) on {args.log}: {res.status}" + (f" - {res.reason}" if res.reason else ""))
+    if res.usable:
+        print("  soft_iron_inv = " + np.array2string(np.asarray(res.soft_iron_inv), precision=4,
+                                                      suppress_small=True).replace("\n", ""))
+        print("  hard_iron_uT  = " + np.array2string(np.asarray(res.hard_iron_T) * 1e6, precision=2))
+        print(f"  output frame: {res.output_frame}")
+    if res.diagnostics is not None:
+        d = res.diagnostics.as_dict()
+        print("  diagnostics: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                                            for k, v in d.items() if v is not None))
+    if args.out:
+        print(f"  wrote {args.out}")
+    return 0

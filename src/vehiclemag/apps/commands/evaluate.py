@@ -1,0 +1,38 @@
+"""``vehiclemag evaluate LOG``: every calibration method, trained on the first part, scored on the rest."""
+
+from __future__ import annotations
+
+from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands.calibrate import _format_arg
+from vehiclemag.errors import InputError
+
+
+def register(sub) -> None:
+    p = sub.add_parser("evaluate", help="evaluate the calibration methods on a log (heading errors, CRLB ratio)")
+    p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
+    _format_arg(p)
+    p.add_argument("--methods", metavar="all|a,b", default="all", help="methods to run (default all)")
+    p.add_argument("--train-fraction", metavar="F", type=float, default=0.3,
+                   help="share of the log (by time) to calibrate on; scored on the rest (default 0.3)")
+    p.add_argument("--tilt", choices=("auto", "imu", "accelerometer", "truth", "none"), default="auto",
+                   help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
+                        "low-pass of the specific force; auto (default) = imu when the log has a "
+                        "gyroscope, else accelerometer; truth: simulated logs only")
+    p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
+    add_json_flag(p)
+    p.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from vehiclemag.evaluation.evaluate import evaluate_log
+    from vehiclemag.io.detect import load_log
+
+    if args.details and not args.json:
+        raise InputError("--details goes with --json")
+    log = load_log(args.log, format=args.format)
+    ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
+    if args.json:
+        print_json(ev.as_dict(details=args.details))
+    else:
+        print(ev.table())
+    return 0

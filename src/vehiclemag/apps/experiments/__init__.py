@@ -1,0 +1,39 @@
+"""Research experiments: one module per experiment, a TOML configuration each, one runner.
+
+=====================  ===========================================================
+experiment             what it measures
+=====================  ===========================================================
+``seed_monte_carlo``   the source paper's Monte Carlo (its Fig. 3 and Table 1) for
+                       every calibrator, at several noise levels, with the CRLB
+``mount_placement``    |b|, soft-iron anisotropy, current sensitivity and heading
+                       RMSE over a grid of phone positions in each vehicle's cabin
+``route_coverage``     calibration quality against the heading coverage and length
+                       of the calibration drive
+``disturbances``       heading error against traffic, EV traction current and
+                       switched 12 V loads, and what the online estimator recovers
+=====================  ===========================================================
+
+Each module declares ``PARAMETERS`` (its configuration schema, see
+:mod:`vehiclemag.apps.experiments.config`) and ``run(params, ctx) -> Output``; the runner
+(:func:`vehiclemag.apps.experiments.runner.run_experiment`) validates the file once and writes
+``DIR/tables`` (CSV and Parquet), ``DIR/figures`` (PNG) and ``DIR/summary.md``.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+#: Experiment name -> module.
+EXPERIMENTS = {
+    "seed_monte_carlo": "vehiclemag.apps.experiments.seed_monte_carlo",
+    "mount_placement": "vehiclemag.apps.experiments.mount_placement",
+    "route_coverage": "vehiclemag.apps.experiments.route_coverage",
+    "disturbances": "vehiclemag.apps.experiments.disturbances",
+}
+
+
+def experiment_module(name: str):
+    return importlib.import_module(EXPERIMENTS[name])
+
+
+__all__ = ["EXPERIMENTS", "experiment_module"]

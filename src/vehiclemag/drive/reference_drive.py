@@ -1,0 +1,53 @@
+"""The fixed simulated drive of the accuracy checks (CI tests and ``benchmarks/bench_accuracy.py``).
+
+Default vehicle (hatchback), mount (dashboard), scenario (calibration_town: the calibration
+loops, then town driving), sensor suite (AK09916, a smartphone magnetometer) and traffic, at
+100 Hz for :data:`DURATION_S` seconds with seed :data:`SEED`, with **steady 12 V loads during
+the drive** (:data:`vehiclemag.sensing.disturbances.STEADY_CURRENTS`: every 12 V feed and the
+alternator at their nominal currents; their constant fields fold into the hard iron).
+
+Why steady: the setting of the check (issue 5) names the vehicle, the mount, the route and the
+sensor, not load switching. A load change during the drive is a time-varying offset that no
+magnetometer-only calibration can remove (it needs a recalibration or knowledge of the
+currents); with the default process (:class:`~vehiclemag.sensing.disturbances.LoadSteps`, a few amperes
+every few minutes) whether a 240 s drive contains a step is a matter of the seed, which would
+make the gate test the seed rather than the calibration. Switching loads are studied on their
+own (``currents="default"`` or ``"toggling"``, see :mod:`vehiclemag.sensing.disturbances`).
+
+The first field solve of the hatchback takes ~30-120 s (cached under ``VEHICLEMAG_CACHE``).
+"""
+
+from __future__ import annotations
+
+from vehiclemag.drive import defaults
+
+DURATION_S = 240.0
+SEED = 1
+
+
+#: The 12 V load process of the fixed drive (module docstring).
+CURRENTS = "steady"
+
+
+def reference_drive(duration_s: float = DURATION_S, seed: int = SEED, rate_hz: float = defaults.DEFAULT_RATE_HZ,
+                    currents=CURRENTS):
+    """Simulate the fixed drive (as ``vehiclemag drive --currents steady`` does with the other
+    defaults) -> SensorLog. ``currents``: a preset name or a ``CurrentModel``."""
+    from vehiclemag.drive import scenarios, sumo
+    from vehiclemag.sensing.disturbances import TrafficModel, resolve_currents
+    from vehiclemag.field.response import mount_response, vehicle_solution
+    from vehiclemag.vehicle.mount import resolve_mount
+    from vehiclemag.drive.resample import drive_trajectory
+    from vehiclemag.sensing.simulate import SimulationOptions, simulate
+    from vehiclemag.vehicle.description import resolve_vehicle
+
+    sc = scenarios.get(defaults.DEFAULT_SCENARIO)
+    mount = resolve_mount(defaults.DEFAULT_MOUNT)
+    vehicle = resolve_vehicle(defaults.DEFAULT_VEHICLE)
+    vehicle.mount(mount.point)
+    traj = drive_trajectory(sc, duration_s=duration_s, rate_hz=rate_hz, seed=seed,
+                            options=sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND))
+    response = mount_response(vehicle, [mount.position_body_m(vehicle)])
+    traffic = TrafficModel.from_solution(vehicle_solution(vehicle))
+    return simulate(vehicle, mount, traj, defaults.DEFAULT_SENSOR, seed, response=response,
+                    options=SimulationOptions(currents=resolve_currents(currents), traffic=traffic))

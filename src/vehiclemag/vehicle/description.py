@@ -1,0 +1,398 @@
+"""The vehicle description: components (meshes with pose and material), circuits, mounts.
+
+Loads the TOML format documented in ``docs/vehicle-format.md``, validates it once
+(unknown keys, missing files, bad meshes, bad materials: each error names the file,
+the component and the field) and returns a frozen :class:`Vehicle`. Everything is
+in the body frame (ISO 8855, see :mod:`vehiclemag.frames`), SI units.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import trimesh
+from scipy.spatial.transform import Rotation
+
+from vehiclemag.errors import GeometryError, InputError
+from vehiclemag.vehicle.materials import LIBRARY, Material, get_material
+from vehiclemag.resources import meshes_dir
+
+KINDS = ("solid", "shell")
+_NAME_RE = re.compile(r"^[A-Za-z0-9_.-]+$")
+
+_TOP_KEYS = {"vehicle", "materials", "components", "circuits", "mounts", "cabin"}
+_VEHICLE_KEYS = {"name", "description", "length_m", "width_m", "height_m", "wheelbase_m"}
+_MATERIAL_KEYS = {"mu_r", "remanence_T", "ferromagnetic", "source"}
+_COMPONENT_KEYS = {
+    "name", "mesh", "kind", "thickness_m", "material", "position_m",
+    "rotation_zyx_deg", "rotation_quat_xyzw", "remanence_T", "group",
+}
+_CIRCUIT_KEYS = {"name", "points_m", "closed", "current_A", "kind"}
+_MOUNT_KEYS = {"position_m", "description"}
+_CABIN_KEYS = {"min_m", "max_m"}
+
+
+@dataclass(frozen=True)
+class Component:
+    """One magnetic part.
+
+    ``mesh_component`` holds the vertices in the component frame [m];
+    ``R_body_from_component`` and ``position_body_m`` place it in the body frame.
+    Shells are sheets whose mesh is the mid-surface, ``thickness_m`` thick.
+    """
+
+    name: str
+    kind: str
+    mesh_component: trimesh.Trimesh
+    material: Material
+    R_body_from_component: Rotation
+    position_body_m: np.ndarray
+    thickness_m: float | None = None
+    group: str = ""
+    mesh_path: Path | None = None
+
+    @property
+    def mesh_body(self) -> trimesh.Trimesh:
+        """The mesh with vertices in the body frame [m]."""
+        v = self.R_body_from_component.apply(self.mesh_component.vertices) + self.position_body_m
+        return trimesh.Trimesh(v, self.mesh_component.faces, process=False)
+
+    @property
+    def volume_m3(self) -> float:
+        if self.kind == "shell":
+            return float(self.mesh_component.area * self.thickness_m)
+        return float(self.mesh_component.volume)
+
+
+@dataclass(frozen=True)
+class Circuit:
+    """A current path: polyline vertices in the body frame [m], nominal current [A]."""
+
+    name: str
+    points_body_m: np.ndarray
+    current_A: float
+    closed: bool = False
+    kind: str = ""
+
+    @property
+    def vertices_body_m(self) -> np.ndarray:
+        """Polyline vertices, the first repeated at the end if the circuit is closed."""
+        if self.closed:
+            return np.vstack([self.points_body_m, self.points_body_m[:1]])
+        return self.points_body_m
+
+
+@dataclass(frozen=True)
+class MountPoint:
+    """A named point in the body frame where a phone can sit [m]."""
+
+    name: str
+    position_body_m: np.ndarray
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    name: str
+    description: str
+    components: tuple[Component, ...]
+    circuits: tuple[Circuit, ...]
+    mounts: dict[str, MountPoint]
+    cabin_min_m: np.ndarray | None
+    cabin_max_m: np.ndarray | None
+    source: Path | None = None
+    content_hash: str = ""
+    dimensions_m: dict = field(default_factory=dict)
+
+    @property
+    def magnetic_components(self) -> tuple[Component, ...]:
+        return tuple(c for c in self.components if c.material.is_magnetic)
+
+    def mount(self, name: str) -> MountPoint:
+        if name not in self.mounts:
+            raise InputError(
+                f"vehicle {self.name!r} has no mount {name!r}; mounts: {', '.join(self.mounts)}"
+            )
+        return self.mounts[name]
+
+    def circuit_names(self) -> tuple[str, ...]:
+        return tuple(c.name for c in self.circuits)
+
+    def nominal_currents_A(self) -> np.ndarray:
+        return np.array([c.current_A for c in self.circuits], dtype=float)
+
+    def steel_mass_kg(self, density_kg_m3: float = 7850.0) -> float:
+        """Mass of the steel and iron parts (mean mu_r >= 10) at steel density [kg], a size
+        indicator. Weakly magnetic composites (a battery's cell array, mu_r ~ 2-5) and
+        magnets are left out: their volume is not steel."""
+        return float(
+            sum(c.volume_m3 for c in self.components
+                if c.material.ferromagnetic and np.mean(c.material.mu_r) >= 10.0) * density_kg_m3
+        )
+
+
+# --------------------------------------------------------------------------- parsing
+
+
+def _check_keys(table: dict, allowed: set, where: str, path: Path) -> None:
+    unknown = sorted(set(table) - allowed)
+    if unknown:
+        raise InputError(
+            f"{path}: unknown key(s) {', '.join(map(repr, unknown))} in {where}; "
+            f"allowed: {', '.join(sorted(allowed))}"
+        )
+
+
+def _vector(value, n: int, where: str, path: Path) -> np.ndarray:
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{path}: {where} must be a list of {n} numbers, got {value!r}") from None
+    if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+        raise InputError(f"{path}: {where} must be a list of {n} finite numbers, got {value!r}")
+    return arr
+
+
+def _material_from_table(name: str, table: dict, where: str, path: Path) -> Material:
+    _check_keys(table, _MATERIAL_KEYS, where, path)
+    if "mu_r" not in table:
+        raise InputError(f"{path}: {where} needs mu_r (relative permeability)")
+    mu = table["mu_r"]
+    mu = _vector(mu, 3, f"{where}.mu_r", path) if isinstance(mu, list) else mu
+    try:
+        return Material(
+            name=name,
+            mu_r=mu,
+            remanence_T=_vector(table.get("remanence_T", [0, 0, 0]), 3, f"{where}.remanence_T", path),
+            ferromagnetic=bool(table.get("ferromagnetic", True)),
+            source=str(table.get("source", "")),
+        )
+    except InputError as err:
+        raise InputError(f"{path}: {where}: {err}") from None
+
+
+def _rotation(comp: dict, where: str, path: Path) -> Rotation:
+    if "rotation_zyx_deg" in comp and "rotation_quat_xyzw" in comp:
+        raise InputError(f"{path}: {where}: give rotation_zyx_deg or rotation_quat_xyzw, not both")
+    if "rotation_quat_xyzw" in comp:
+        q = _vector(comp["rotation_quat_xyzw"], 4, f"{where}.rotation_quat_xyzw", path)
+        if np.linalg.norm(q) < 1e-9:
+            raise InputError(f"{path}: {where}.rotation_quat_xyzw is the zero quaternion")
+        return Rotation.from_quat(q / np.linalg.norm(q))
+    zyx = _vector(comp.get("rotation_zyx_deg", [0, 0, 0]), 3, f"{where}.rotation_zyx_deg", path)
+    return Rotation.from_euler("ZYX", zyx, degrees=True)
+
+
+def load_mesh(mesh_path: Path, kind: str, where: str) -> trimesh.Trimesh:
+    """Load and check a component mesh; errors name the file and the component."""
+    if not mesh_path.is_file():
+        raise InputError(f"{where}: mesh file {mesh_path} not found")
+    try:
+        loaded = trimesh.load(mesh_path, force="mesh", process=False)
+    except Exception as err:  # trimesh raises many types for bad files
+        raise GeometryError(f"{where}: cannot read mesh {mesh_path}: {err}") from None
+    mesh = trimesh.Trimesh(loaded.vertices, loaded.faces, process=False)
+    return check_mesh(mesh, kind, f"{where} (mesh {mesh_path.name})")
+
+
+def check_mesh(mesh: trimesh.Trimesh, kind: str, where: str) -> trimesh.Trimesh:
+    """Validate a mesh for its kind: finite vertices, no degenerate faces, solids watertight."""
+    if len(mesh.faces) == 0:
+        raise GeometryError(f"{where}: mesh has no triangles")
+    if not np.all(np.isfinite(mesh.vertices)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(mesh.vertices), axis=1))[0])
+        raise GeometryError(f"{where}: vertex {bad} is not finite (NaN or inf)")
+    area = mesh.area_faces
+    scale = max(float(np.ptp(mesh.vertices, axis=0).max()), 1e-12)
+    degenerate = np.flatnonzero(area <= 1e-12 * scale**2)
+    if degenerate.size:
+        raise GeometryError(
+            f"{where}: {degenerate.size} degenerate (zero-area) triangle(s), first is face "
+            f"{int(degenerate[0])}"
+        )
+    if kind == "solid":
+        merged = mesh.copy()
+        merged.merge_vertices()
+        if not merged.is_watertight:
+            raise GeometryError(
+                f"{where}: a solid must be a watertight (closed) mesh; this one has open edges "
+                "(declare it kind = \"shell\" with a thickness_m if it is a sheet)"
+            )
+        if merged.volume <= 0:
+            raise GeometryError(f"{where}: solid has non-positive volume (inverted normals?)")
+        return merged
+    return mesh
+
+
+def _parse_component(comp: dict, index: int, base: Path, path: Path, local_materials) -> Component:
+    where = f"components[{index}]"
+    _check_keys(comp, _COMPONENT_KEYS, where, path)
+    name = comp.get("name")
+    if not isinstance(name, str) or not _NAME_RE.match(name):
+        raise InputError(f"{path}: {where}.name must be a name of letters, digits, _ . -; got {name!r}")
+    where = f"component {name!r}"
+    kind = comp.get("kind")
+    if kind not in KINDS:
+        raise InputError(f"{path}: {where}: kind must be one of {KINDS}, got {kind!r}")
+    thickness = comp.get("thickness_m")
+    if kind == "shell":
+        if thickness is None:
+            raise InputError(f"{path}: {where}: a shell needs thickness_m")
+        if not (isinstance(thickness, (int, float)) and np.isfinite(thickness) and thickness > 0):
+            raise InputError(f"{path}: {where}: thickness_m must be > 0, got {thickness!r}")
+        thickness = float(thickness)
+    elif thickness is not None:
+        raise InputError(f"{path}: {where}: thickness_m applies to shells only (kind = \"shell\")")
+    mat = comp.get("material")
+    if isinstance(mat, str):
+        try:
+            material = get_material(mat, local_materials)
+        except InputError as err:
+            raise InputError(f"{path}: {where}: {err}") from None
+    elif isinstance(mat, dict):
+        material = _material_from_table(f"{name}.material", mat, f"{where}.material", path)
+    else:
+        raise InputError(f"{path}: {where}: material must be a name or an inline table, got {mat!r}")
+    if "remanence_T" in comp:
+        jr = _vector(comp["remanence_T"], 3, f"{where}.remanence_T", path)
+        try:
+            material = material.with_remanence(jr)
+        except InputError as err:
+            raise InputError(f"{path}: {where}.remanence_T: {err}") from None
+    if "mesh" not in comp:
+        raise InputError(f"{path}: {where}: mesh (a file path relative to the TOML) is required")
+    mesh_path = (base / comp["mesh"]).resolve()
+    mesh = load_mesh(mesh_path, kind, f"{path}: {where}")
+    return Component(
+        name=name,
+        kind=kind,
+        mesh_component=mesh,
+        material=material,
+        R_body_from_component=_rotation(comp, f"{where}", path),
+        position_body_m=_vector(comp.get("position_m", [0, 0, 0]), 3, f"{where}.position_m", path),
+        thickness_m=thickness,
+        group=str(comp.get("group", "")),
+        mesh_path=mesh_path,
+    )
+
+
+def _parse_circuit(circ: dict, index: int, path: Path) -> Circuit:
+    where = f"circuits[{index}]"
+    _check_keys(circ, _CIRCUIT_KEYS, where, path)
+    name = circ.get("name")
+    if not isinstance(name, str) or not _NAME_RE.match(name):
+        raise InputError(f"{path}: {where}.name must be a name, got {name!r}")
+    pts = np.asarray(circ.get("points_m", []), dtype=float)
+    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 2 or not np.all(np.isfinite(pts)):
+        raise InputError(
+            f"{path}: circuit {name!r}: points_m must be a list of at least two [x, y, z] points [m]"
+        )
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    if np.any(seg <= 0):
+        raise InputError(f"{path}: circuit {name!r}: points_m has repeated consecutive points")
+    current = circ.get("current_A", 0.0)
+    if not (isinstance(current, (int, float)) and np.isfinite(current)):
+        raise InputError(f"{path}: circuit {name!r}: current_A must be a number [A]")
+    return Circuit(name, pts, float(current), bool(circ.get("closed", False)), str(circ.get("kind", "")))
+
+
+def _file_hash(paths: list[Path], params: dict) -> str:
+    h = hashlib.sha256()
+    h.update(json.dumps(params, sort_keys=True, default=str).encode())
+    for p in paths:
+        h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def load_vehicle(path: str | Path) -> Vehicle:
+    """Load a vehicle TOML file (or a preset name, see :func:`resolve_vehicle`)."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"vehicle file {path} not found")
+    try:
+        doc = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(f"{path}: not valid TOML: {err}") from None
+    _check_keys(doc, _TOP_KEYS, "the top level", path)
+    head = doc.get("vehicle")
+    if not isinstance(head, dict) or "name" not in head:
+        raise InputError(f"{path}: a [vehicle] table with a name is required")
+    _check_keys(head, _VEHICLE_KEYS, "[vehicle]", path)
+    local = {}
+    for mname, table in doc.get("materials", {}).items():
+        if mname in LIBRARY:
+            raise InputError(f"{path}: [materials.{mname}] shadows the built-in material {mname!r}")
+        local[mname] = _material_from_table(mname, table, f"[materials.{mname}]", path)
+    base = path.parent
+    comps = [
+        _parse_component(c, i, base, path, local) for i, c in enumerate(doc.get("components", []))
+    ]
+    if not comps:
+        raise InputError(f"{path}: a vehicle needs at least one [[components]] entry")
+    names = [c.name for c in comps]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise InputError(f"{path}: duplicate component name(s): {', '.join(dup)}")
+    circuits = [_parse_circuit(c, i, path) for i, c in enumerate(doc.get("circuits", []))]
+    cnames = [c.name for c in circuits]
+    if len(set(cnames)) != len(cnames):
+        raise InputError(f"{path}: duplicate circuit names in {cnames}")
+    mounts = {}
+    for mname, table in doc.get("mounts", {}).items():
+        _check_keys(table, _MOUNT_KEYS, f"[mounts.{mname}]", path)
+        if "position_m" not in table:
+            raise InputError(f"{path}: [mounts.{mname}] needs position_m")
+        mounts[mname] = MountPoint(
+            mname,
+            _vector(table["position_m"], 3, f"[mounts.{mname}].position_m", path),
+            str(table.get("description", "")),
+        )
+    cabin = doc.get("cabin")
+    cmin = cmax = None
+    if cabin is not None:
+        _check_keys(cabin, _CABIN_KEYS, "[cabin]", path)
+        cmin = _vector(cabin.get("min_m"), 3, "[cabin].min_m", path)
+        cmax = _vector(cabin.get("max_m"), 3, "[cabin].max_m", path)
+        if np.any(cmax <= cmin):
+            raise InputError(f"{path}: [cabin] max_m must exceed min_m on every axis")
+    mesh_files = sorted({c.mesh_path for c in comps})
+    return Vehicle(
+        name=str(head["name"]),
+        description=str(head.get("description", "")),
+        components=tuple(comps),
+        circuits=tuple(circuits),
+        mounts=mounts,
+        cabin_min_m=cmin,
+        cabin_max_m=cmax,
+        source=path.resolve(),
+        content_hash=_file_hash([path] + mesh_files, {}),
+        dimensions_m={k: head[k] for k in ("length_m", "width_m", "height_m", "wheelbase_m") if k in head},
+    )
+
+
+def preset_names() -> list[str]:
+    """Names of the shipped vehicle presets (``meshes/*.toml``)."""
+    return sorted(p.stem for p in meshes_dir().glob("*.toml"))
+
+
+def resolve_vehicle(name_or_path: str | Path) -> Vehicle:
+    """A preset name (``hatchback``) or a path to a vehicle TOML file."""
+    p = Path(name_or_path)
+    if p.suffix == ".toml" or p.exists():
+        return load_vehicle(p)
+    candidate = meshes_dir() / f"{name_or_path}.toml"
+    if candidate.is_file():
+        return load_vehicle(candidate)
+    raise InputError(
+        f"unknown vehicle {str(name_or_path)!r}: not a file, and not a preset "
+        f"({', '.join(preset_names()) or 'none shipped'})"
+    )
+
+
+DEFAULT_VEHICLE = "hatchback"
