@@ -63,7 +63,7 @@ def test_tilt_compensation_accelerometer_vs_truth(tilted_log):
     assert r["truth"] < r["accelerometer"] < r["none"]
 
 
-def test_train_test_separation(level_log, monkeypatch):
+def test_train_test_separation(level_log):
     seen = []
 
     class Spy(EllipseCalibrator):
@@ -71,8 +71,7 @@ def test_train_test_separation(level_log, monkeypatch):
             seen.append((data.t_s.min(), data.t_s.max(), data.n))
             return super()._fit(data)
 
-    monkeypatch.setitem(ev_mod._METHODS, "ellipse", (lambda: Spy(), "ellipse", "planar"))
-    ev = evaluate_log(level_log, methods="ellipse", train_fraction=0.4)
+    ev = evaluate_log(level_log, methods={"ellipse": Spy()}, train_fraction=0.4)
     (t_lo, t_hi, n), = seen
     assert t_hi < ev.t_split_s and n == ev.n_train
     assert ev.n_train + ev.n_test == len(level_log) and ev.samples == ev.n_test

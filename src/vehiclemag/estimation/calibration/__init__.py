@@ -16,12 +16,16 @@ gyro_aided                GyroAidedCalibrator         fit_planar_known_angles
 aligned                   GnssAlignedCalibrator       align_heading_gnss (stage 2)
 online                    OnlineCalibrator            (``update`` per sample)
 ========================  ==========================  =============================
+
+Each class declares what it is (:class:`CalibratorTags`, ``tags()``); named configurations
+are in :mod:`.registry` (``register`` adds a user's), and :func:`.checks.check_calibrator`
+checks any calibrator against the contract.
 """
 
 from .data import CalibrationData
 from .result import CalibrationRefusedError, CalibrationResult, Diagnostics
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .paper import PaperCalibrator, paper_fit
 from .ellipse2d import EllipseCalibrator, fit_ellipse_2d
 from .ellipsoid3d import EllipsoidCalibrator, fit_ellipsoid_3d
@@ -30,12 +34,16 @@ from .gnss_aided import GnssAidedCalibrator, earth_field_level_T, fit_gnss_affin
 from .online import OnlineCalibrator
 from .gyro_aided import GyroAidedCalibrator, fit_planar_known_angles, relative_heading
 from .aligned import GnssAlignedCalibrator, align_heading_gnss, level_azimuth
+from .vertical import complete_vertical
+from .registry import DEFAULT_METHODS, make_calibrator, register, registered, resolve_calibrators
+from .checks import CalibratorCheckError, check_calibrator
 
 __all__ = [
     "AcceptanceRules", "CalibrationData", "CalibrationRefusedError", "CalibrationResult",
-    "Calibrator", "DEFAULT_RULES", "Diagnostics", "EllipseCalibrator", "EllipsoidCalibrator",
+    "Calibrator", "CalibratorCheckError", "CalibratorTags", "DEFAULT_METHODS", "DEFAULT_RULES", "Diagnostics", "EllipseCalibrator", "EllipsoidCalibrator",
     "GnssAidedCalibrator", "GnssAlignedCalibrator", "GyroAidedCalibrator", "MagnitudeCalibrator", "OnlineCalibrator", "PaperCalibrator",
     "earth_field_level_T", "fit_ellipse_2d", "fit_ellipsoid_3d", "fit_gnss_affine",
     "align_heading_gnss", "fit_magnitude_3d", "fit_magnitude_planar", "gate_course", "heading_coverage",
     "fit_planar_known_angles", "level_azimuth", "paper_fit", "relative_heading",
+    "check_calibrator", "complete_vertical", "make_calibrator", "register", "registered", "resolve_calibrators",
 ]

@@ -14,9 +14,11 @@ Caruso, "Applications of magnetic sensors for low cost compass systems", IEEE PL
 for the vehicle case; the GNSS-aided fit of :mod:`.gnss_aided` estimates all four in-plane
 terms at once instead).
 
-Stage 1 (``shape``): the field-strength and inclination constrained planar fit
-(:func:`.magnitude.fit_magnitude_planar`, ``"magnitude"``, default) or the ML ellipse
-(``"ellipse"``, its out-of-plane axis completed from the model's vertical field) gives
+Stage 1 (``shape``, a calibrator the alignment wraps): the field-strength and inclination
+constrained planar fit (:func:`.magnitude.fit_magnitude_planar`, ``"magnitude"``, default),
+the ML ellipse (``"ellipse"``; a planar sensor-frame shape gets its out-of-plane axis
+completed from the model's vertical field, :func:`.vertical.complete_vertical`), the
+gyroscope-aided fit (``"gyro"``) or any sensor-frame calibrator instance gives
 ``m = S (b - c)`` in the sensor frame.
 
 Stage 2: with the per-sample gravity ``ĝ_i`` and the level basis ``Q`` of the mean gravity
@@ -34,8 +36,8 @@ however finely its course is interpolated).
 
 The result maps readings into the level vehicle frame (``output_frame = "body_level"``,
 like the GNSS-aided fit): ``soft_iron_inv = Rz(-α) Q S``, ``hard_iron_T = c``;
-``params["R_body_from_sensor_est"] = Rz(-α) Q`` (the mount as seen by the calibration:
-its yaw includes the soft-iron rotation), ``params["rotation_rad"] = α``,
+``R_body_from_sensor = Rz(-α) Q`` (the mount as seen by the calibration: its yaw includes
+the soft-iron rotation; also ``params["R_body_from_sensor_est"]``), ``params["rotation_rad"] = α``,
 ``params["rotation_sigma_rad"]``. The GNSS course is taken as the heading: no side slip
 and no reversing (both are gated out only as far as the yaw-rate gate and the speed gate do).
 """
@@ -46,14 +48,35 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage
 from .gnss_aided import gate_course
 from .magnitude import MagnitudeCalibrator, level_basis, level_components
 from .result import CalibrationResult
+from .vertical import complete_vertical
 
 SHAPES = ("magnitude", "ellipse", "gyro")
+
+
+def shape_calibrator(shape, rules: AcceptanceRules) -> tuple[Calibrator, str]:
+    """(stage-1 calibrator, its label in the result's method name) for a shape name or instance."""
+    if isinstance(shape, Calibrator):
+        if shape.tags().output_frame != "sensor":
+            raise InputError(f"GnssAlignedCalibrator.shape: {type(shape).__name__} does not map into the sensor "
+                             "frame; the alignment needs a sensor-frame shape")
+        return shape.clone(), shape.name
+    if shape not in SHAPES:
+        raise InputError(f"GnssAlignedCalibrator.shape: {shape!r} not in {SHAPES} and not a Calibrator")
+    if shape == "magnitude":
+        return MagnitudeCalibrator(form="planar", rules=rules), shape
+    if shape == "gyro":
+        from .gyro_aided import GyroAidedCalibrator
+
+        return GyroAidedCalibrator(rules=rules), shape
+    from .ellipse2d import EllipseCalibrator
+
+    return EllipseCalibrator(method="ml", rules=rules), shape
 
 
 def _rz(a: float) -> np.ndarray:
@@ -81,30 +104,15 @@ def align_heading_gnss(azimuth_rad, course_rad, declination_rad: float, *, n_eff
     return alpha, circ_std / np.sqrt(n), circ_std
 
 
-def _ellipse_stage(data: CalibrationData, g, rules) -> CalibrationResult:
-    """ML ellipse with its out-of-plane axis completed from the model's vertical field."""
-    from dataclasses import replace
-
-    from .ellipse2d import EllipseCalibrator
-
-    res = EllipseCalibrator(method="ml", rules=rules).fit(data).result_
-    if not res.usable:
-        return res
-    axes = tuple(res.params["plane_axes"])
-    qax = [k for k in range(3) if k not in axes][0]
-    c = np.array(res.hard_iron_T, float)
-    gm = g.mean(axis=0) / np.linalg.norm(g.mean(axis=0))
-    c[qax] = float(data.b_T[:, qax].mean() - data.b_earth_total_T * np.sin(data.inclination_rad) * gm[qax])
-    return replace(res, hard_iron_T=c, params=dict(res.params, vertical_completed=True))
-
-
 class GnssAlignedCalibrator(Calibrator):
     """Shape from a magnetometer-only fit, constant heading rotation from the GNSS course.
 
     Parameters
     ----------
-    shape : "magnitude" (planar field-strength/inclination fit, default), "ellipse" (ML) or
-        "gyro" (:class:`.gyro_aided.GyroAidedCalibrator`: angles from the gyroscope).
+    shape : the stage-1 calibrator: "magnitude" (planar field-strength/inclination fit,
+        default), "ellipse" (ML), "gyro" (:class:`.gyro_aided.GyroAidedCalibrator`: angles
+        from the gyroscope), or a sensor-frame :class:`.base.Calibrator` instance (cloned
+        before fitting; its own rules apply).
     min_speed_mps, max_course_sigma_rad : gates of the course as a heading reference.
     max_yaw_rate_radps : also require |gyro yaw rate| at most this [rad/s] (None: no gate;
         side slip, course - heading, grows with the yaw rate in turns).
@@ -114,6 +122,13 @@ class GnssAlignedCalibrator(Calibrator):
     """
 
     name = "gnss-aligned"
+
+    def tags(self) -> CalibratorTags:
+        shape, _ = shape_calibrator(self.shape, self.rules)
+        t = shape.tags()
+        return CalibratorTags(geometry="level", output_frame="body_level", crlb_param_set=t.crlb_param_set,
+                              heading_reference=t.heading_reference or "gnss_course", rotation_from_gnss=True,
+                              needs_gnss=True, needs_gyro=t.needs_gyro, needs_earth_model=True)
 
     def __init__(self, *, shape: str = "magnitude", min_speed_mps: float = 5.0,
                  max_course_sigma_rad: float = np.deg2rad(3.0), max_yaw_rate_radps: float | None = None,
@@ -128,9 +143,8 @@ class GnssAlignedCalibrator(Calibrator):
         self.rules = rules
 
     def _fit(self, data: CalibrationData) -> CalibrationResult:
-        if self.shape not in SHAPES:
-            raise InputError(f"GnssAlignedCalibrator.shape: {self.shape!r} not in {SHAPES}")
-        name = f"{self.name}-{self.shape}"
+        shape, label = shape_calibrator(self.shape, self.rules)
+        name = f"{self.name}-{label}"
         kw = {"output_frame": "body_level"}
         if data.course_rad is None:
             return CalibrationResult.refused(name, "no GNSS course in the data", **kw)
@@ -141,14 +155,7 @@ class GnssAlignedCalibrator(Calibrator):
         if g is None:
             return CalibrationResult.refused(name, "needs the gravity direction (accelerometer) for the "
                                              "tilt-compensated azimuth", **kw)
-        if self.shape == "magnitude":
-            stage = MagnitudeCalibrator(form="planar", rules=self.rules).fit(data).result_
-        elif self.shape == "gyro":
-            from .gyro_aided import GyroAidedCalibrator
-
-            stage = GyroAidedCalibrator(rules=self.rules).fit(data).result_
-        else:
-            stage = _ellipse_stage(data, g, self.rules)
+        stage = complete_vertical(shape.fit(data).result_, data, g)
         params = {"shape_method": stage.method, "shape_status": stage.status}
         if not stage.usable:
             return CalibrationResult.refused(name, f"shape fit refused: {stage.reason}",
@@ -177,8 +184,8 @@ class GnssAlignedCalibrator(Calibrator):
         params.update(rotation_rad=alpha, rotation_sigma_rad=sigma, residual_circular_std_rad=circ,
                        R_body_from_sensor_est=R, level_basis=q, reference_coverage=heading_coverage(
                            data.course_rad[use]), shape_params=dict(stage.params))
-        if "plane_axes" in stage.params:
-            params["plane_axes"] = stage.params["plane_axes"]
+        if stage.plane_axes is not None:
+            params["plane_axes"] = stage.plane_axes
         status, why = stage.status, stage.reason
         return CalibrationResult(name, status, why, S, np.asarray(stage.hard_iron_T, float), params,
-                                 stage.diagnostics, **kw)
+                                 stage.diagnostics, R_body_from_sensor=R, **kw)

@@ -26,7 +26,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 
 from ._conic import geometric_fit, halir_flusser, sqrtm_spd
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, diagnose_plane, embed_plane, plane_axes_from_spread
 from .result import CalibrationResult
@@ -95,6 +95,7 @@ class EllipseCalibrator(Calibrator):
     """
 
     name = "ellipse2d"
+    _tags = CalibratorTags(geometry="planar")
 
     def __init__(self, *, method: str = "ml", plane_axes: tuple[int, int] | None = None,
                  scale_to_model: bool = True, max_iter: int = 50,
@@ -113,7 +114,8 @@ class EllipseCalibrator(Calibrator):
         fit = fit_ellipse_2d(v, method=self.method, max_iter=self.max_iter)
         if fit is None:
             return CalibrationResult.refused(name, "the readings do not define an ellipse "
-                                             "(too few headings or degenerate data)", params=params)
+                                             "(too few headings or degenerate data)", params=params,
+                                             plane_axes=axes)
         model_r = data.b_horizontal_model_T
         radius = model_r if (self.scale_to_model and model_r is not None) else fit.radius_T
         m2 = fit.soft_iron_inv(radius)
@@ -130,6 +132,6 @@ class EllipseCalibrator(Calibrator):
         params.update({"fitted_radius_T": fit.radius_T, "iterations": fit.iterations,
                        "forward_map_T": fit.a_T})
         if status == "refused":
-            return CalibrationResult.refused(name, reason, diagnostics=diag, params=params)
+            return CalibrationResult.refused(name, reason, diagnostics=diag, params=params, plane_axes=axes)
         m, c = embed_plane(m2, fit.centre_T, axes)
-        return CalibrationResult(name, status, reason, m, c, params, diag)
+        return CalibrationResult(name, status, reason, m, c, params, diag, plane_axes=axes)

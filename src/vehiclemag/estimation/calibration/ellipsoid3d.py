@@ -34,7 +34,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 
 from ._conic import sqrtm_spd
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, diagnose_3d, residual_rms
 from .result import CalibrationResult
@@ -136,6 +136,7 @@ class EllipsoidCalibrator(Calibrator):
     """
 
     name = "ellipsoid3d"
+    _tags = CalibratorTags(geometry="3d")
 
     def __init__(self, *, model: str = "auto", scale_to_model: bool = True,
                  min_spread_ratio: float = 0.2, noise_sigma_T: float | None = None,

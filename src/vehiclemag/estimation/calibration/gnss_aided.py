@@ -31,7 +31,7 @@ from scipy.linalg import polar
 
 from vehiclemag.frames import attitude
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage, matrix_condition
 from .result import CalibrationResult, Diagnostics
@@ -85,6 +85,8 @@ class GnssAidedCalibrator(Calibrator):
     """
 
     name = "gnss-aided"
+    _tags = CalibratorTags(geometry="level", output_frame="body_level", crlb_param_set="affine",
+                           heading_reference="gnss_course", needs_gnss=True, needs_earth_model=True)
 
     def __init__(self, *, min_speed_mps: float = 5.0, max_course_sigma_rad: float = np.deg2rad(3.0),
                  min_samples: int = 50, rules: AcceptanceRules = DEFAULT_RULES):
@@ -128,4 +130,4 @@ class GnssAidedCalibrator(Calibrator):
         status, why = self.rules.judge(diag)
         if status == "refused":
             return CalibrationResult.refused(self.name, why, diagnostics=diag, params=params, **kw)
-        return CalibrationResult(self.name, status, why, a_inv, c, params, diag, **kw)
+        return CalibrationResult(self.name, status, why, a_inv, c, params, diag, R_body_from_sensor=u, **kw)

@@ -42,9 +42,9 @@ import numpy as np
 from scipy.linalg import polar
 from scipy.optimize import minimize
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
-from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage
+from .diagnostics import DEFAULT_RULES, AcceptanceRules, heading_coverage, plane_axes_from_spread
 from .magnitude import level_basis, level_components
 from .result import CalibrationResult, Diagnostics
 
@@ -105,6 +105,10 @@ def fit_planar_known_angles(p_T, phi_rad):
     return coef[:2].T, coef[2], p_T - X @ coef
 
 
+#: Fewer samples than this are refused (three regressors, two search parameters).
+MIN_SAMPLES = 10
+
+
 class GyroAidedCalibrator(Calibrator):
     """Planar calibration with the gyro-integrated heading as the sample angles.
 
@@ -119,6 +123,8 @@ class GyroAidedCalibrator(Calibrator):
     """
 
     name = "gyro-aided"
+    _tags = CalibratorTags(geometry="planar", crlb_param_set="affine", heading_reference="gyro", needs_gyro=True,
+                           needs_earth_model=True)
 
     def __init__(self, *, max_drift_radps: float = np.radians(6.0), max_scale_error: float = 0.05,
                  min_span_rad: float = np.radians(120.0), rules: AcceptanceRules = DEFAULT_RULES):
@@ -136,6 +142,8 @@ class GyroAidedCalibrator(Calibrator):
             return CalibrationResult.refused(name, "needs the gravity direction (accelerometer)")
         if None in (data.b_earth_total_T, data.inclination_rad):
             return CalibrationResult.refused(name, "needs the Earth-field model (total intensity, inclination)")
+        if data.n < MIN_SAMPLES:  # the search's normal equations are singular on a handful of samples
+            return CalibrationResult.refused(name, f"only {data.n} samples, need {MIN_SAMPLES}")
         theta = relative_heading(data.t_s, data.gyro_radps, g)
         q = level_basis(g)
         b = np.asarray(data.b_T, float)
@@ -193,7 +201,8 @@ class GyroAidedCalibrator(Calibrator):
         M[:2, :2] = bh * np.linalg.inv(P_left)
         S = q.T @ M @ q
         c = q.T @ np.array([c2[0], c2[1], c_up])
-        return CalibrationResult(name, status, why, S, c, params, diag)
+        # compared on the two sensor axes of the plane of rotation
+        return CalibrationResult(name, status, why, S, c, params, diag, plane_axes=plane_axes_from_spread(b))
 
 
 __all__ = ["GyroAidedCalibrator", "fit_planar_known_angles", "relative_heading"]

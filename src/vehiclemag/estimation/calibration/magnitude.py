@@ -35,9 +35,9 @@ from scipy.optimize import least_squares
 from vehiclemag.errors import InputError
 
 from ._conic import sqrtm_spd
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
-from .diagnostics import DEFAULT_RULES, AcceptanceRules, diagnose_3d, matrix_condition
+from .diagnostics import DEFAULT_RULES, AcceptanceRules, diagnose_3d, matrix_condition, plane_axes_from_spread
 from .ellipse2d import fit_ellipse_2d
 from .ellipsoid3d import fit_ellipsoid_3d, principal_spreads
 from .result import CalibrationResult
@@ -152,6 +152,10 @@ class MagnitudeCalibrator(Calibrator):
 
     name = "magnitude"
 
+    def tags(self) -> CalibratorTags:
+        return CalibratorTags(geometry=self.form if self.form in ("planar", "3d") else "auto",
+                              needs_earth_model=True)
+
     def __init__(self, *, form: str = "auto", use_inclination: bool = True,
                  min_spread_ratio: float = 0.2, rules: AcceptanceRules = DEFAULT_RULES):
         self.form = form
@@ -163,6 +167,8 @@ class MagnitudeCalibrator(Calibrator):
         if self.form not in FORMS:
             raise InputError(f"MagnitudeCalibrator.form: {self.form!r} not in {FORMS}")
         form = self.form
+        #: the form fitted ("planar" or "3d"; None when refused before choosing)
+        self.form_ = None
         if data.b_earth_total_T is None:
             return CalibrationResult.refused(f"magnitude-{form}", "needs the Earth-field model "
                                              "total intensity (b_earth_total_T)")
@@ -170,17 +176,20 @@ class MagnitudeCalibrator(Calibrator):
         if form == "auto":
             form = "planar" if sp[2] < self.min_spread_ratio * sp[0] else "3d"
         name = f"magnitude-{form}"
+        self.form_ = form
+        # a planar fit is compared on the two sensor axes of the plane of rotation
+        axes = plane_axes_from_spread(data.b_T) if form == "planar" else None
         g = data.gravity_dir_sensor()
         params = {"form": form, "principal_spreads_T": sp}
         if form == "planar":
             if g is None or data.inclination_rad is None:
                 return CalibrationResult.refused(
                     name, "planar (yaw-only) data: the vertical is unobservable without gravity "
-                    "direction and inclination", params=params)
+                    "direction and inclination", params=params, plane_axes=axes)
             out = fit_magnitude_planar(data.b_T, data.b_earth_total_T, data.inclination_rad, g)
             if out is None:
                 return CalibrationResult.refused(name, "the horizontal readings define no ellipse",
-                                                 params=params)
+                                                 params=params, plane_axes=axes)
             s, c, sol, free_radius, q = out
             model_r = data.b_horizontal_model_T
             corrected_l = (data.b_T - c) @ s.T @ q.T
@@ -217,5 +226,5 @@ class MagnitudeCalibrator(Calibrator):
         if not sol.success and status != "refused":
             status, why = "refused", f"least_squares did not converge: {sol.message}"
         if status == "refused":
-            return CalibrationResult.refused(name, why, diagnostics=diag, params=params)
-        return CalibrationResult(name, status, why, s, c, params, diag)
+            return CalibrationResult.refused(name, why, diagnostics=diag, params=params, plane_axes=axes)
+        return CalibrationResult(name, status, why, s, c, params, diag, plane_axes=axes)

@@ -18,6 +18,10 @@ equation errors, ``J = ∂c/∂θ``); with forgetting this overstates the covari
 by up to a factor ``1 + λ``. The estimate counts as converged when the centre
 sigma (RMS of both axes) is below ``converged_sigma_T`` and the readings seen so far
 cover ``min_coverage`` of the 10° heading bins about the current centre.
+
+Causal use (:meth:`OnlineCalibrator.estimates_before`): after ``fit`` over a whole log,
+the a-priori estimate before every sample (the estimate after all earlier samples),
+i.e. what a phone running the recursion would have had at that time.
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 
 from ._conic import conic_to_centre_matrix, sqrtm_spd
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, N_HEADING_BINS, diagnose_plane, embed_plane
 from .result import CalibrationResult
@@ -69,6 +73,74 @@ def centre_jacobian(theta):
     return j
 
 
+@dataclass(frozen=True, eq=False)
+class CausalEstimates:
+    """Per-sample a-priori estimates of a causal calibrator (sensor frame, SI).
+
+    t_s : (N,) the samples' times.
+    plane_axes : the two sensor axes of the plane.
+    centre_T : (N, 2) in-plane hard iron before each sample [T] (NaN where ``valid`` is False).
+    soft_iron_inv : (N, 2, 2) in-plane inverse soft iron before each sample (NaN likewise).
+    valid : (N,) the estimate before the sample is an ellipse.
+    method : the method name of the results built by :meth:`result_at`.
+    """
+
+    t_s: np.ndarray
+    plane_axes: tuple[int, int]
+    centre_T: np.ndarray
+    soft_iron_inv: np.ndarray
+    valid: np.ndarray
+    method: str
+
+    def apply(self, b_T, rows=None) -> np.ndarray:
+        """Readings ``b_T`` (M, 3) of samples ``rows`` (M indices; default all) corrected in the plane
+        with the estimate before each; samples without one pass through; the third axis unchanged."""
+        rows = slice(None) if rows is None else rows
+        cen, sinv, valid = self.centre_T[rows], self.soft_iron_inv[rows], self.valid[rows]
+        bt = np.array(b_T, dtype=float)
+        p = list(self.plane_axes)
+        v = bt[:, p] - np.where(valid[:, None], cen, 0.0)
+        bt[:, p] = np.where(valid[:, None], np.einsum("nij,nj->ni", np.nan_to_num(sinv), v), bt[:, p])
+        return bt
+
+    def result_at(self, k: int) -> CalibrationResult | None:
+        """The estimate before sample ``k`` as a result (the plane embedded), or None if it is no ellipse."""
+        if not self.valid[k]:
+            return None
+        mm, cc = embed_plane(self.soft_iron_inv[k], self.centre_T[k], self.plane_axes)
+        return CalibrationResult(self.method, "ok", "", mm, cc, {"plane_axes": self.plane_axes},
+                                 plane_axes=self.plane_axes)
+
+
+def causal_states(theta, unit_T: float, radius_T: float):
+    """A-priori in-plane inverse soft iron (N, 2, 2) and centre (N, 2) [T] from the conics θ (N, 5)
+    after each sample (in units of ``unit_T``), scaled to a corrected radius ``radius_T``;
+    NaN where the estimate is not an ellipse yet."""
+    th = np.asarray(theta, float)
+    prior = np.vstack([np.full((1, 5), np.nan), th[:-1]])  # estimate before each sample
+    b, cc = prior[:, 0], prior[:, 1]
+    d, e, f = prior[:, 2], prior[:, 3], prior[:, 4]
+    n = len(prior)
+    cen = np.full((n, 2), np.nan)
+    sinv = np.full((n, 2, 2), np.nan)
+    with np.errstate(all="ignore"):
+        det4 = 4 * cc - b * b
+        ok = np.isfinite(det4) & (det4 > 0)
+        cx = (b * e - 2 * cc * d) / det4
+        cy = (b * d - 2 * e) / det4
+        k = -(cx * cx + b * cx * cy + cc * cy * cy + d * cx + e * cy + f)
+        q = np.stack([np.stack([np.ones(n), b / 2], -1), np.stack([b / 2, cc], -1)], -2)
+        m = q / k[:, None, None]
+        tr = m[:, 0, 0] + m[:, 1, 1]
+        dt = m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] ** 2
+        ok &= (k > 0) & (dt > 0) & (tr > 0)
+        sd = np.sqrt(dt)
+        root = (m + sd[:, None, None] * np.eye(2)) / np.sqrt(tr + 2 * sd)[:, None, None]  # sqrtm of 2x2 SPD
+    cen[ok] = np.stack([cx, cy], -1)[ok] * unit_T
+    sinv[ok] = root[ok] * (radius_T / unit_T)
+    return cen, sinv
+
+
 @dataclass(frozen=True)
 class OnlineState:
     """The estimate after one update (SI, plane axes)."""
@@ -98,6 +170,7 @@ class OnlineCalibrator(Calibrator):
     """
 
     name = "online-rls"
+    _tags = CalibratorTags(geometry="planar", causal=True)
 
     def __init__(self, *, plane_axes: tuple[int, int] | None = None, forgetting: float = 0.998,
                  process_noise: float = 0.0, scale_T: float | None = None, p0: float = 100.0,
@@ -222,12 +295,15 @@ class OnlineCalibrator(Calibrator):
         self.trajectory_ = {"t_s": data.t_s.copy(), "hard_iron_T": centres, "hard_iron_sigma_T": sigma,
                             "converged": conv, "theta": thetas}
         self.t_converged_s_ = None if first is None else float(data.t_s[first])
+        #: corrected in-plane radius of the per-sample estimates [T] (the model's, else the unit)
+        self.radius_T_ = float(data.b_horizontal_model_T or self.unit_T_)
         params = {"plane_axes": axes, "t_converged_s": self.t_converged_s_,
                   "hard_iron_sigma_T": self.sigma_T_}
         name = self.name
         cm = conic_to_centre_matrix(np.concatenate([[1.0], self.theta_]))
         if cm is None:
-            return CalibrationResult.refused(name, "the recursion has not reached an ellipse", params=params)
+            return CalibrationResult.refused(name, "the recursion has not reached an ellipse", params=params,
+                                             plane_axes=axes)
         centre = cm[0] * self.unit_T_
         m = cm[1] / self.unit_T_**2
         fitted_r = float(np.linalg.det(m) ** -0.25)
@@ -243,6 +319,14 @@ class OnlineCalibrator(Calibrator):
         if status != "refused" and not self.converged_:
             status, why = "flagged", "; ".join(filter(None, [why, "not converged at the last sample"]))
         if status == "refused":
-            return CalibrationResult.refused(name, why, diagnostics=diag, params=params)
+            return CalibrationResult.refused(name, why, diagnostics=diag, params=params, plane_axes=axes)
         mm, c = embed_plane(m2, centre, axes)
-        return CalibrationResult(name, status, why, mm, c, params, diag)
+        return CalibrationResult(name, status, why, mm, c, params, diag, plane_axes=axes)
+
+    def estimates_before(self) -> CausalEstimates:
+        """The estimate before each sample of the data given to ``fit`` (module docstring)."""
+        if not hasattr(self, "trajectory_"):
+            raise InputError("OnlineCalibrator.estimates_before: call fit(data) first")
+        cen, sinv = causal_states(self.trajectory_["theta"], self.unit_T_, self.radius_T_)
+        return CausalEstimates(self.trajectory_["t_s"], self.axes_, cen, sinv, np.isfinite(cen).all(axis=1),
+                               self.name)

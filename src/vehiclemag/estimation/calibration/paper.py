@@ -40,7 +40,7 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, AcceptanceRules, diagnose_plane, embed_plane, plane_axes_from_spread
 from .result import CalibrationResult
@@ -103,6 +103,7 @@ class PaperCalibrator(Calibrator):
     """
 
     name = "paper"
+    _tags = CalibratorTags(geometry="planar", absolute_scale=False)
 
     def __init__(self, *, plane_axes: tuple[int, int] | None = None,
                  rules: AcceptanceRules = DEFAULT_RULES):
@@ -120,5 +121,5 @@ class PaperCalibrator(Calibrator):
         params = {"plane_axes": axes, "theta_rad": fit.theta_rad, "sigma": fit.sigma,
                   "major_T": fit.major_T, "minor_T": fit.minor_T}
         if status == "refused":
-            return CalibrationResult.refused(self.name, reason, diagnostics=diag, params=params)
-        return CalibrationResult(self.name, status, reason, m, c, params, diag)
+            return CalibrationResult.refused(self.name, reason, diagnostics=diag, params=params, plane_axes=axes)
+        return CalibrationResult(self.name, status, reason, m, c, params, diag, plane_axes=axes)

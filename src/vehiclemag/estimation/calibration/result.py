@@ -78,10 +78,16 @@ class CalibrationResult:
     diagnostics : :class:`Diagnostics` or None when refused before fitting.
     output_frame : "sensor" (the corrected field is in the phone frame) or
         "body_level" (GNSS-aided: in the level vehicle frame, x forward, y left, z up).
+    plane_axes : the two sensor axes of the plane of a planar fit (None for 3D and
+        level-frame fits): its in-plane block is what the data determine.
+    R_body_from_sensor : (3, 3) the mount as a ``body_level`` calibration sees it (its
+        yaw includes the soft iron's rotation); rotates sensor-frame vectors such as
+        gravity into the frame of the corrected field. None for ``sensor`` output.
 
-    2D methods embed their 2x2 inverse soft iron in the rows/columns
-    ``params["plane_axes"]``; the remaining (out-of-plane) sensor axis passes
-    through with unit gain and zero offset, since it is not observed by the fit.
+    2D methods embed their 2x2 inverse soft iron in the rows/columns ``plane_axes``;
+    the remaining (out-of-plane) sensor axis passes through with unit gain and zero
+    offset, since it is not observed by the fit. ``params`` repeats the typed fields
+    (``plane_axes``, ``R_body_from_sensor_est``) for JSON output.
     """
 
     method: str
@@ -92,6 +98,8 @@ class CalibrationResult:
     params: dict = field(default_factory=dict)
     diagnostics: Diagnostics | None = None
     output_frame: str = "sensor"
+    plane_axes: tuple[int, int] | None = None
+    R_body_from_sensor: np.ndarray | None = None
 
     def __post_init__(self):
         if self.status not in STATUSES:
@@ -106,6 +114,17 @@ class CalibrationResult:
         c.setflags(write=False)
         object.__setattr__(self, "soft_iron_inv", m)
         object.__setattr__(self, "hard_iron_T", c)
+        if self.plane_axes is not None:
+            axes = tuple(int(a) for a in self.plane_axes)
+            if len(axes) != 2 or len(set(axes)) != 2 or not all(0 <= a < 3 for a in axes):
+                raise ValueError(f"CalibrationResult.plane_axes: {self.plane_axes!r} is not two distinct axes")
+            object.__setattr__(self, "plane_axes", axes)
+        if self.R_body_from_sensor is not None:
+            r = np.array(self.R_body_from_sensor, dtype=float)
+            if r.shape != (3, 3):
+                raise ValueError("CalibrationResult: R_body_from_sensor must be (3, 3)")
+            r.setflags(write=False)
+            object.__setattr__(self, "R_body_from_sensor", r)
 
     @classmethod
     def refused(cls, method: str, reason: str, *, diagnostics=None, params=None, **kw):
