@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from vehiclemag.apps.cli import main
@@ -68,6 +69,70 @@ def test_known_mount_and_tilt_reported(evaluation):
     assert det["mount"].startswith("known")
     assert "accelerometer" in det["tilt"] and det["noise_source"].startswith("sensor spec")
     assert 0.1 < det["noise_sigma_uT"] < 0.3  # AK09916: 1 LSB (0.15 µT) rms + quantization
+
+
+def test_scored_headings_are_the_table(evaluation):
+    """Each method's per-sample headings reproduce its table row: the test part's rows are the
+    scored samples and their RMS / p95 / max are the table's; the online estimator's are causal."""
+    for name, m in evaluation.methods.items():
+        h = m.headings
+        if m.heading_rmse_rad is None and not (h is not None and h.causal):
+            assert h is None, name
+            continue
+        assert h.test.sum() == evaluation.n_test and (~h.test).sum() == evaluation.n_train, name
+        e = np.degrees(np.abs(h.error_rad[h.test]))
+        if m.heading_rmse_rad is None:  # a causal estimator whose final result is refused: details only
+            assert h.rms_deg("test") == pytest.approx(m.details["causal_heading_rmse_deg"], rel=1e-12)
+            continue
+        d = m.as_dict()
+        assert h.rms_deg("test") == pytest.approx(d["heading_rmse_deg"], rel=1e-12), name
+        assert e.max() == pytest.approx(d["heading_max_deg"], rel=1e-12)
+        assert np.percentile(e, 95) == pytest.approx(d["heading_p95_deg"], rel=1e-12)
+        assert (np.diff(h.t_s[h.test]) > 0).all() and (h.t_s[h.test] >= evaluation.t_split_s).all()
+    assert evaluation.methods["online"].headings.causal
+
+
+def test_demo_figures_drawn_from_the_scored_headings(evaluation, reference_drive_log, tmp_path):
+    """heading_error.png's panels are the evaluation's headings: the RMS of each plotted test-part
+    series is the table's heading_rmse_deg (the online estimator included, with its causal RMS
+    where its final result is refused); route_error.png colours the table's best method."""
+    from vehiclemag.apps.demo import heading_panels, write_figures
+
+    panels = heading_panels(evaluation)
+    assert "online" in panels and set(panels) >= {n for n, m in evaluation.methods.items() if m.heading_rmse_rad}
+    for name, p in panels.items():
+        e = p["error_deg"][p["test"]]
+        rms = float(np.sqrt(np.mean(e**2)))
+        m = evaluation.methods[name]
+        table = m.as_dict()["heading_rmse_deg"]
+        assert rms == pytest.approx(table if table is not None else m.details["causal_heading_rmse_deg"],
+                                    rel=1e-12), name
+        assert f"{p['rms_deg']:.2f}°" in p["label"]
+    n = len(reference_drive_log.mag.t_s)
+    figs = write_figures(tmp_path, reference_drive_log, evaluation, np.arange(n, dtype=float), np.zeros(n),
+                         title="test")
+    assert set(figs) == {"heading_error", "field_clouds", "route_error"}
+    assert all(p.stat().st_size > 1000 for p in figs.values())
+
+
+def test_evaluate_cli_headings(reference_drive_path, tmp_path, capsys):
+    import pyarrow.parquet as pq
+
+    out = tmp_path / "h.parquet"
+    assert main(["evaluate", str(reference_drive_path), "--json", "--methods", "paper,online,gyro_aligned",
+                 "--headings", str(out)]) == 0
+    d = json.loads(capsys.readouterr().out)
+    t = pq.read_table(out).to_pydict()
+    assert {"t_s", "method", "heading_deg", "reference_deg", "error_deg", "part"} <= set(t)
+    method, part, err = (np.array(t[k]) for k in ("method", "part", "error_deg"))
+    assert set(part) == {"train", "test"} and set(method) == {"paper", "online", "gyro_aligned"}
+    for name in ("paper", "gyro_aligned"):
+        e = err[(method == name) & (part == "test")]
+        assert len(e) == d["samples"]
+        assert np.sqrt(np.mean(e**2)) == pytest.approx(d["methods"][name]["heading_rmse_deg"], rel=1e-9)
+    assert np.array(t["causal"])[method == "online"].all()
+    assert main(["evaluate", str(reference_drive_path), "--headings", str(tmp_path / "h.csv")]) == 2
+    assert "expected a .parquet file name" in capsys.readouterr().err
 
 
 def test_evaluate_cli_json(reference_drive_path, capsys):

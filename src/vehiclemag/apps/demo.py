@@ -8,12 +8,13 @@ smartphone magnetometer suite, traffic and switching 12 V loads. It writes to ``
 * ``evaluation.csv`` / ``evaluation.json`` -- one row per method: status, heading RMSE /
   p95 / max [deg], hard/soft-iron errors [µT], CRLB and ratio (the JSON is
   :meth:`vehiclemag.evaluation.evaluate.Evaluation.as_dict` plus details and the configuration);
-* ``figures/heading_error.png`` -- heading error over time per method (each method's
-  calibration applied to the whole drive; the dashed line is the train/test cut; the
-  online estimator is left out: its causal estimate changes sample by sample and
-  evaluation does not expose its per-sample headings);
+* ``figures/heading_error.png`` -- heading error over time per method: the per-sample
+  headings the evaluation scored (:attr:`vehiclemag.evaluation.MethodEvaluation.headings`,
+  the online estimator's causal ones included), the training part in-sample left of the
+  dashed cut; each panel's test RMS is the table's ``heading_rmse_deg``;
 * ``figures/field_clouds.png`` -- raw vs corrected field in each method's plane;
-* ``figures/route_error.png`` -- the route coloured by the best batch method's |heading error|.
+* ``figures/route_error.png`` -- the route coloured by the |heading error| of the table's
+  best method, from the same headings.
 """
 
 from __future__ import annotations
@@ -77,38 +78,22 @@ class DemoResult:
     seconds: dict
 
 
-def heading_series(log, evaluation, *, tau_s: float = 5.0) -> dict:
-    """Per usable batch method: heading error [deg] at every magnetometer sample of ``log``.
-
-    Mirrors the heading path of :func:`vehiclemag.evaluation.evaluate.evaluate_log` (accelerometer tilt
-    with GNSS/gyro accelerations removed, the 2D results' vertical axis completed) on the whole
-    log, for plotting; evaluation.py does not expose per-sample headings.
-    """
-    from vehiclemag.evaluation.evaluate import complete_vertical, gravity_for
-    from vehiclemag.frames import wrap_pi
-    from vehiclemag.estimation.heading import heading_from_field
-
-    data = log.to_calibration_data(drop_saturated=False)
-    R_bp = np.asarray(log.constants["R_body_from_phone"], float)
-    g = gravity_for(data, R_bp, tilt="accelerometer", tau_s=tau_s)
-    train_mask = data.t_s < evaluation.t_split_s
-    train = data.slice(train_mask)
-    decl = float(data.declination_rad or 0.0)
-    truth = np.asarray(log.truth["heading_rad"], float)
+def heading_panels(evaluation) -> dict[str, dict]:
+    """What ``heading_error.png`` draws, per method with scored headings: ``t_s``, ``error_deg``
+    and ``test`` (per sample, from :attr:`~vehiclemag.evaluation.MethodEvaluation.headings`),
+    ``rms_deg`` (over the test part: the table's ``heading_rmse_deg``, or for a causal
+    estimator whose final result was refused its causal RMS, ``causal_heading_rmse_deg`` of
+    the details) and the panel's ``label``."""
     out = {}
     for name, m in evaluation.methods.items():
-        res = m.result
-        if name == "online" or res is None or not res.usable:
+        h = m.headings
+        if h is None:
             continue
-        res = complete_vertical(res, train, None if g is None else g[train_mask])
-        b = res.apply(data.b_T)
-        if res.output_frame == "body_level":
-            u = res.params.get("R_body_from_sensor_est")
-            gg = None if g is None or u is None else g @ np.asarray(u).T
-            psi = heading_from_field(b, gravity_dir_sensor=gg, declination_rad=decl)
-        else:
-            psi = heading_from_field(b, R_body_from_sensor=R_bp, gravity_dir_sensor=g, declination_rad=decl)
-        out[name] = np.degrees(wrap_pi(psi - truth))
+        rms = h.rms_deg("test")
+        note = "" if m.heading_rmse_rad is not None else f"; {m.status}, causal estimates" if h.causal else ""
+        label = f"{name}  (test RMS {rms:.2f}°{note})" if rms is not None else f"{name}  (no test sample scored)"
+        out[name] = {"t_s": h.t_s, "error_deg": np.degrees(h.error_rad), "test": h.test, "rms_deg": rms,
+                     "label": label}
     return out
 
 
@@ -123,7 +108,7 @@ def corrected_planes(log, evaluation) -> tuple[np.ndarray, dict, tuple]:
         res = m.result
         if res is None or not res.usable:
             continue
-        ax = tuple(res.params.get("plane_axes", axes if res.output_frame == "sensor" else (0, 1)))
+        ax = res.plane_axes or (axes if res.output_frame == "sensor" else (0, 1))
         out[name] = res.apply(b)[:, list(ax)] / 1e-6
     return b[:, list(axes)] / 1e-6, out, axes
 
@@ -137,11 +122,37 @@ def format_table(evaluation) -> str:
     return evaluation.table()
 
 
+def write_figures(figures_dir, log, evaluation, route_x_m, route_y_m, *, title: str) -> dict:
+    """The demo's three figures from one evaluation -> {name: path}. ``route_x_m``,
+    ``route_y_m``: the route at every magnetometer sample of ``log`` (the trajectory)."""
+    from vehiclemag.apps import plotting
+
+    figures_dir = Path(figures_dir)
+    panels = heading_panels(evaluation)
+    figs = {"heading_error": plotting.heading_error_over_time(
+        figures_dir / "heading_error.png", {n: (p["t_s"], p["error_deg"]) for n, p in panels.items()},
+        labels={n: p["label"] for n, p in panels.items()}, test_start_s=evaluation.t_split_s,
+        title=f"{title} (calibrated left of the dashed line)")}
+    raw, corr, _ = corrected_planes(log, evaluation)
+    ef = log.metadata["earth_field"]
+    bh = ef["total_T"] * np.cos(ef["inclination_rad"])
+    figs["field_clouds"] = plotting.field_clouds(figures_dir / "field_clouds.png", raw, corr,
+                                                 radius_uT=float(bh) / 1e-6,
+                                                 title="raw and corrected field (dashed: horizontal IGRF field)")
+    best = evaluation.best()
+    if best is not None:
+        h = evaluation.methods[best].headings
+        figs["route_error"] = plotting.route_coloured(
+            figures_dir / "route_error.png", np.asarray(route_x_m)[h.sample], np.asarray(route_y_m)[h.sample],
+            np.degrees(np.abs(h.error_rad)),
+            title=f"route coloured by |heading error| of the best method ({best}, both parts)")
+    return figs
+
+
 def run_demo(out="vehiclemag-demo", *, vehicle=defaults.DEFAULT_VEHICLE, mount=defaults.DEFAULT_MOUNT,
              scenario=defaults.DEFAULT_SCENARIO, sensor=defaults.DEFAULT_SENSOR,
              duration_s: float = DEMO_DURATION_S, rate_hz: float = defaults.DEFAULT_RATE_HZ, seed: int = 1,
              train_fraction: float = 0.3, traffic: bool = True, quiet: bool = False) -> DemoResult:
-    from vehiclemag.apps import plotting
     from vehiclemag.evaluation.evaluate import evaluate_log
     from vehiclemag.apps.experiments import _drive
     from vehiclemag.field.response import mount_response
@@ -181,22 +192,8 @@ def run_demo(out="vehiclemag-demo", *, vehicle=defaults.DEFAULT_VEHICLE, mount=d
         doc = dict(ev.as_dict(details=True), config=config, versions=log.metadata.get("versions", {}))
         json_path = out / "evaluation.json"
         json_path.write_text(json.dumps(doc, indent=2) + "\n")
-        t = np.asarray(log.truth["t_true_s"], float)
-        errs = heading_series(log, ev)
-        figs = {"heading_error": plotting.heading_error_over_time(
-            out / "figures" / "heading_error.png", t, errs, test_start_s=ev.t_split_s,
-            title=f"heading error, {veh.name} / {m.name} / {suite.name} (calibrated left of the dashed line)")}
-        raw, corr, _ = corrected_planes(log, ev)
-        bh = ev.methods and log.metadata["earth_field"]["total_T"] * np.cos(log.metadata["earth_field"]["inclination_rad"])
-        figs["field_clouds"] = plotting.field_clouds(out / "figures" / "field_clouds.png", raw, corr,
-                                                     radius_uT=float(bh) / 1e-6,
-                                                     title="raw and corrected field (dashed: horizontal IGRF field)")
-        scored = [(ev.methods[n].heading_rmse_rad, n) for n in errs if ev.methods[n].heading_rmse_rad is not None]
-        best = min(scored)[1] if scored else None  # the best batch method (the plot needs per-sample headings)
-        if best is not None:
-            figs["route_error"] = plotting.route_coloured(
-                out / "figures" / "route_error.png", traj.x_m, traj.y_m, np.abs(errs[best]),
-                title=f"route coloured by |heading error| of the best method ({best})")
+        figs = write_figures(out / "figures", log, ev, traj.x_m, traj.y_m,
+                             title=f"heading error, {veh.name} / {m.name} / {suite.name}")
     secs["report"] = s.seconds
     files = {"log": log_path, "table_csv": csv_path, "table_json": json_path, **figs}
     return DemoResult(out, ev, rows, files, secs)

@@ -119,18 +119,18 @@ def grouped_points(path, groups, series, *, ylabel, title="") -> Path:
     return _save(fig, path)
 
 
-def heading_error_over_time(path, t_s, errors_deg, *, title="", test_start_s=None) -> Path:
-    """Heading error [deg] against time, one panel per method ({method: (N,) errors})."""
+def heading_error_over_time(path, series, *, labels=None, title="", test_start_s=None) -> Path:
+    """Heading error [deg] against time, one panel per method: ``series`` {method: (t_s (N,),
+    errors_deg (N,))}; ``labels`` {method: panel text} (default the method's name)."""
     plt = _pyplot()
-    n = max(1, len(errors_deg))
+    n = max(1, len(series))
     fig, axes = plt.subplots(n, 1, figsize=(8, 1.4 * n + 0.8), sharex=True, squeeze=False)
-    for ax, (name, e) in zip(axes[:, 0], errors_deg.items()):
+    for ax, (name, (t_s, e)) in zip(axes[:, 0], series.items()):
         e = np.asarray(e, float)
         ax.plot(t_s, e, lw=0.6, color=_colour(name))
         ok = np.isfinite(e)
-        rms = float(np.sqrt(np.mean(e[ok] ** 2))) if ok.any() else float("nan")
         ax.set_ylabel("deg", fontsize=8)
-        ax.text(0.01, 0.85, f"{name}  (RMS {rms:.2f}°)", transform=ax.transAxes, fontsize=8)
+        ax.text(0.01, 0.85, (labels or {}).get(name, name), transform=ax.transAxes, fontsize=8)
         if ok.any():
             lim = max(1.0, float(np.percentile(np.abs(e[ok]), 99.5)) * 1.2)
             ax.set_ylim(-lim, lim)

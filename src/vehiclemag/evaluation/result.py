@@ -9,6 +9,7 @@ objects (:meth:`Evaluation.headings_table`).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -176,6 +177,23 @@ class Evaluation:
         empty = {"t_s": float, "method": object, "sample": np.int64, "heading_deg": float, "reference_deg": float,
                  "error_deg": float, "part": object, "causal": bool}
         return {k: np.concatenate(v) if v else np.zeros(0, empty[k]) for k, v in cols.items()}
+
+    def save_headings(self, path) -> Path:
+        """Write :meth:`headings_table` as one Parquet file (zstd) with a JSON header under the
+        ``vehiclemag`` schema key (``format "vehiclemag-headings"``, the reference, the cut)."""
+        import json
+
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        cols = self.headings_table()
+        table = pa.table({k: pa.array(v.tolist() if v.dtype == object else v) for k, v in cols.items()})
+        header = {"format": "vehiclemag-headings", "reference": self.reference, "t_split_s": self.t_split_s,
+                  "train_fraction": self.train_fraction, "tilt": self.tilt, "mount": self.mount_source}
+        table = table.replace_schema_metadata({b"vehiclemag": json.dumps(header).encode()})
+        path = Path(path)
+        pq.write_table(table, path, compression="zstd")
+        return path
 
     def table(self) -> str:
         """A plain-text table for the terminal."""

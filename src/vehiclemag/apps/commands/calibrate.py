@@ -17,12 +17,12 @@ def _format_arg(p) -> None:
 
 
 def register(sub) -> None:
-    from vehiclemag.evaluation.evaluate import METHODS
+    from vehiclemag.estimation.calibration.registry import registered
 
     p = sub.add_parser("calibrate", help="fit one calibration method on a log and print/write the result")
     p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
     _format_arg(p)
-    p.add_argument("--method", metavar="NAME", required=True, help=f"one of {', '.join(METHODS)}")
+    p.add_argument("--method", metavar="NAME", required=True, help=f"one of {', '.join(registered())}")
     p.add_argument("--out", metavar="RESULT.json", help="write the result as JSON")
     add_json_flag(p)
     p.set_defaults(func=run)
@@ -39,7 +39,7 @@ def result_dict(name: str, res) -> dict:
 
 
 def run(args) -> int:
-    from vehiclemag.evaluation.evaluate import make_calibrator
+    from vehiclemag.estimation.calibration.registry import make_calibrator
     from vehiclemag.io.detect import load_log
 
     log = load_log(args.log, format=args.format)

@@ -19,6 +19,9 @@ def register(sub) -> None:
                         "low-pass of the specific force; auto (default) = imu when the log has a "
                         "gyroscope, else accelerometer; truth: simulated logs only")
     p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
+    p.add_argument("--headings", metavar="OUT.parquet",
+                   help="write the per-sample headings every method was scored on (t_s, method, sample, "
+                        "heading_deg, reference_deg, error_deg, part = train/test, causal)")
     add_json_flag(p)
     p.set_defaults(func=run)
 
@@ -29,10 +32,27 @@ def run(args) -> int:
 
     if args.details and not args.json:
         raise InputError("--details goes with --json")
+    if args.headings:
+        _check_writable(args.headings)
     log = load_log(args.log, format=args.format)
     ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
+    if args.headings:
+        ev.save_headings(args.headings)
     if args.json:
         print_json(ev.as_dict(details=args.details))
     else:
         print(ev.table())
+        if args.headings:
+            print(f"wrote the scored headings to {args.headings}")
     return 0
+
+
+def _check_writable(path) -> None:
+    """Fail before the evaluation, not after it, when the headings file cannot be written."""
+    from pathlib import Path
+
+    p = Path(path)
+    if p.suffix.lower() != ".parquet":
+        raise InputError(f"--headings {path}: expected a .parquet file name")
+    if not p.parent.is_dir():
+        raise InputError(f"--headings {path}: folder {p.parent} does not exist")
