@@ -148,3 +148,17 @@ def test_real_log_gnss_course_reference():
         assert m["hard_iron_error_uT"] is None and m["soft_iron_error_uT"] is None
     assert ev.noise_source.startswith("estimated")
     json.dumps(ev.as_dict(details=True), allow_nan=False)
+    # the scored headings are the gated GNSS fixes of each part, matched to magnetometer samples
+    for name, m in ev.methods.items():
+        h = m.headings
+        if h is None:
+            assert m.heading_rmse_rad is None, name
+            continue
+        assert h.causal and h.test.sum() == d["samples"] and (~h.test).sum() > 0
+        assert (h.t_s[h.test] >= ev.t_split_s).all() and (h.t_s[~h.test] < ev.t_split_s).all()
+    ev6 = evaluate_log(log, train_fraction=0.6)
+    scored = {n: m for n, m in ev6.methods.items() if m.heading_rmse_rad is not None}
+    assert scored
+    for name, m in scored.items():
+        assert m.headings.test.sum() == ev6.samples
+        assert m.headings.rms_deg("test") == pytest.approx(m.as_dict()["heading_rmse_deg"], rel=1e-12)
