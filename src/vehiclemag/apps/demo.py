@@ -11,7 +11,8 @@ smartphone magnetometer suite, traffic and switching 12 V loads. It writes to ``
 * ``figures/heading_error.png`` -- heading error over time per method: the per-sample
   headings the evaluation scored (:attr:`vehiclemag.evaluation.MethodEvaluation.headings`,
   the online estimator's causal ones included), the training part in-sample left of the
-  dashed cut; each panel's test RMS is the table's ``heading_rmse_deg``;
+  dashed cut; each panel's test RMS is the table's ``heading_rmse_deg`` and its y range
+  that of the test part;
 * ``figures/field_clouds.png`` -- raw vs corrected field in each method's plane;
 * ``figures/route_error.png`` -- the route coloured by the |heading error| of the table's
   best method, from the same headings.
@@ -131,7 +132,8 @@ def write_figures(figures_dir, log, evaluation, route_x_m, route_y_m, *, title: 
     panels = heading_panels(evaluation)
     figs = {"heading_error": plotting.heading_error_over_time(
         figures_dir / "heading_error.png", {n: (p["t_s"], p["error_deg"]) for n, p in panels.items()},
-        labels={n: p["label"] for n, p in panels.items()}, test_start_s=evaluation.t_split_s,
+        labels={n: p["label"] for n, p in panels.items()}, scale_rows={n: p["test"] for n, p in panels.items()},
+        test_start_s=evaluation.t_split_s,
         title=f"{title} (calibrated left of the dashed line)")}
     raw, corr, _ = corrected_planes(log, evaluation)
     ef = log.metadata["earth_field"]

@@ -119,9 +119,11 @@ def grouped_points(path, groups, series, *, ylabel, title="") -> Path:
     return _save(fig, path)
 
 
-def heading_error_over_time(path, series, *, labels=None, title="", test_start_s=None) -> Path:
+def heading_error_over_time(path, series, *, labels=None, title="", test_start_s=None, scale_rows=None) -> Path:
     """Heading error [deg] against time, one panel per method: ``series`` {method: (t_s (N,),
-    errors_deg (N,))}; ``labels`` {method: panel text} (default the method's name)."""
+    errors_deg (N,))}; ``labels`` {method: panel text} (default the method's name);
+    ``scale_rows`` {method: (N,) bool}: the rows that set the panel's y range (e.g. the test
+    part, so that a causal estimator's start-up transient does not flatten the rest)."""
     plt = _pyplot()
     n = max(1, len(series))
     fig, axes = plt.subplots(n, 1, figsize=(8, 1.4 * n + 0.8), sharex=True, squeeze=False)
@@ -129,6 +131,8 @@ def heading_error_over_time(path, series, *, labels=None, title="", test_start_s
         e = np.asarray(e, float)
         ax.plot(t_s, e, lw=0.6, color=_colour(name))
         ok = np.isfinite(e)
+        if scale_rows is not None and name in scale_rows and np.any(ok & scale_rows[name]):
+            ok &= scale_rows[name]
         ax.set_ylabel("deg", fontsize=8)
         ax.text(0.01, 0.85, (labels or {}).get(name, name), transform=ax.transAxes, fontsize=8)
         if ok.any():
