@@ -57,26 +57,22 @@ PROTOCOL_VERSION = 1
 _STDERR_TAIL = 600
 
 
+def _put_triad(cols: dict, prefix: str, suffix: str, arr, what: str) -> None:
+    if arr is None:
+        raise _Missing(what)
+    for i, ax in enumerate("xyz"):
+        cols[f"{prefix}_{ax}{suffix}"] = arr[:, i]
+
+
 def _columns(data: CalibrationData, needs) -> dict[str, np.ndarray]:
     cols = {"t_s": data.t_s}
-    for i, ax in enumerate("xyz"):
-        cols[f"mag_{ax}_uT"] = data.b_T[:, i] * 1e6
+    _put_triad(cols, "mag", "_uT", data.b_T * 1e6, "magnetometer")
     if "accelerometer" in needs:
-        if data.f_mps2 is None:
-            raise _Missing("accelerometer")
-        for i, ax in enumerate("xyz"):
-            cols[f"acc_{ax}_mps2"] = data.f_mps2[:, i]
+        _put_triad(cols, "acc", "_mps2", data.f_mps2, "accelerometer")
     if "gravity" in needs:
-        if data.gravity_dir is None and data.f_mps2 is None:
-            raise _Missing("gravity (no accelerometer in the log)")
-        g = data.gravity_dir_sensor()
-        for i, ax in enumerate("xyz"):
-            cols[f"gravity_{ax}"] = g[:, i]
+        _put_triad(cols, "gravity", "", data.gravity_dir_sensor(), "gravity (no accelerometer in the log)")
     if "gyro" in needs:
-        if data.gyro_radps is None:
-            raise _Missing("gyro")
-        for i, ax in enumerate("xyz"):
-            cols[f"gyro_{ax}_radps"] = data.gyro_radps[:, i]
+        _put_triad(cols, "gyro", "_radps", data.gyro_radps, "gyro")
     if "gnss" in needs:
         if data.course_rad is None:
             raise _Missing("gnss course")
