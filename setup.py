@@ -9,6 +9,7 @@ from a non-editable install (see :mod:`vehiclemag.resources`).
 from setuptools import find_packages, setup
 
 setup(
-    packages=find_packages("src") + ["vehiclemag._meshes", "vehiclemag._routes"],
-    package_dir={"": "src", "vehiclemag._meshes": "meshes", "vehiclemag._routes": "routes"},
+    packages=find_packages("src") + ["vehiclemag._meshes", "vehiclemag._routes", "vehiclemag._suites"],
+    package_dir={"": "src", "vehiclemag._meshes": "meshes", "vehiclemag._routes": "routes",
+                 "vehiclemag._suites": "suites"},
 )

@@ -1,8 +1,8 @@
-"""Where the shipped data lives: vehicle presets (``meshes/``) and SUMO scenarios (``routes/``).
+"""Where the shipped data lives: vehicle presets (``meshes/``), SUMO scenarios (``routes/``), check suites (``suites/``).
 
-In a checkout they are the top-level ``meshes/`` and ``routes/`` folders; in an
-installed wheel they are the data packages ``vehiclemag._meshes`` and
-``vehiclemag._routes`` (mapped in setup.py). Both resolve to a real directory.
+In a checkout they are the top-level ``meshes/``, ``routes/`` and ``suites/`` folders; in an
+installed wheel they are the data packages ``vehiclemag._meshes``, ``vehiclemag._routes``
+and ``vehiclemag._suites`` (mapped in setup.py). Both resolve to a real directory.
 """
 
 from __future__ import annotations
@@ -34,3 +34,8 @@ def meshes_dir() -> Path:
 def routes_dir() -> Path:
     """The folder holding the shipped SUMO scenarios."""
     return _data_dir("vehiclemag._routes", "routes")
+
+
+def suites_dir() -> Path:
+    """The folder holding the shipped check suites (``vehiclemag check smoke``)."""
+    return _data_dir("vehiclemag._suites", "suites")

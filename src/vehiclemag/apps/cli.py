@@ -24,6 +24,7 @@ COMMAND_MODULES = (
     "vehiclemag.apps.commands.drive",
     "vehiclemag.apps.commands.calibrate",
     "vehiclemag.apps.commands.evaluate",
+    "vehiclemag.apps.commands.check",
     "vehiclemag.apps.commands.demo",
     "vehiclemag.apps.commands.experiment",
     "vehiclemag.apps.commands.batch",
