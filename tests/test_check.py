@@ -108,7 +108,9 @@ def _worse_calibrator(tmp_path, shift_uT: float) -> str:
     return f"{p}:fit_shifted"
 
 
-def test_check_fails_a_calibrator_made_worse_and_passes_it_restored(tiny, tmp_path, capsys):
+def test_check_fails_a_calibrator_made_worse_and_passes_it_restored(tmp_path, capsys):
+    tiny = tmp_path / "town.toml"  # the example has no refusal rule, so the must-refuse case is left out
+    tiny.write_text(TINY_SUITE.split("[[case]]\nname = \"short\"")[0])
     junit = tmp_path / "out.xml"
     good = _worse_calibrator(tmp_path, 0.0)
     bad = _worse_calibrator(tmp_path, 8.0)  # 8 µT of hard iron against ~17 µT horizontal: tens of degrees
@@ -116,10 +118,10 @@ def test_check_fails_a_calibrator_made_worse_and_passes_it_restored(tiny, tmp_pa
     capsys.readouterr()
     assert cli.main(["check", str(tiny), "--calibrator", bad, "--workers", "1", "--junit", str(junit)]) == 1
     table = capsys.readouterr().out
-    assert "FAIL: heading_rmse_deg" in table and "1 passed, 1 failed" in table
+    assert "FAIL: heading_rmse_deg" in table and "0 passed, 1 failed" in table
     root = ET.parse(junit).getroot()
     cases = root.findall(".//testcase")
-    assert len(cases) == 2
+    assert len(cases) == 1
     failures = root.findall(".//failure")
     assert len(failures) == 1
     msg = failures[0].get("message")
@@ -152,7 +154,8 @@ def test_pytest_helper_reports_readably(tiny, tmp_path):
     spec = _worse_calibrator(tmp_path, 8.0)
     with pytest.raises(CalibrationCheckFailed) as err:
         assert_calibrator_passes(spec, suite=str(tiny))
-    assert "1 of 2 checks of suite" in str(err.value) and "town[seed=1]::fit_shifted" in str(err.value)
+    assert "2 of 2 checks of suite" in str(err.value) and "town[seed=1]::fit_shifted" in str(err.value)
+    assert "short[seed=1]::fit_shifted: must refuse, but status is 'ok'" in str(err.value)
 
 
 def test_check_json_and_usage_errors(tiny, tmp_path, capsys):
