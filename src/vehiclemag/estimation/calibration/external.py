@@ -46,7 +46,7 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .result import CalibrationResult
 from .user import result_from_map
@@ -116,6 +116,12 @@ def _write_input(path: Path, cols: dict, fmt: str) -> None:
 
 class ExternalCalibrator(Calibrator):
     """Runs an external program through the file protocol (module docstring)."""
+
+    #: as :class:`~vehiclemag.estimation.calibration.user.FunctionCalibrator`: a 3x3 map in the sensor frame
+    _tags = CalibratorTags(geometry="3d")
+
+    def tags(self) -> CalibratorTags:
+        return CalibratorTags(geometry="3d", needs_gnss="gnss" in self.needs, needs_gyro="gyro" in self.needs)
 
     def __init__(self, *, command=(), name: str = "external", needs=(), file_format: str = "csv",
                  timeout_s: float = 60.0, workdir: str | None = None):

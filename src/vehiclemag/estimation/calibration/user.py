@@ -32,7 +32,7 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 
-from .base import Calibrator
+from .base import Calibrator, CalibratorTags
 from .data import CalibrationData
 from .diagnostics import diagnose_3d
 from .result import CalibrationResult
@@ -82,6 +82,10 @@ class FunctionCalibrator(Calibrator):
     ``status`` / ``reason``, or a :class:`CalibrationResult`. Readings are in tesla in the
     sensor frame (N, 3); the offset it returns is in tesla too.
     """
+
+    #: A user's map is a full 3x3 map in the sensor frame, judged against the 3D truth;
+    #: its bound is the magnetometer-only (ellipse) one.
+    _tags = CalibratorTags(geometry="3d")
 
     def __init__(self, *, fn=None, name: str = "user_function"):
         self.fn = fn
