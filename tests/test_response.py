@@ -72,10 +72,29 @@ def test_response_is_physical(small_vehicle, tmp_path, monkeypatch):
 def test_point_inside_a_part_is_refused(small_vehicle):
     with pytest.raises(InputError, match="inside component 'block'"):
         mount_response(small_vehicle, [[0.5, 0.0, 0.0]], use_cache=False)
-    with pytest.raises(InputError, match="inside component 'panel'"):
+    with pytest.raises(InputError, match="within 5 mm of the surface of sheet component 'panel'"):
         # on the panel's mid-surface (panel at z = 0.5 rotated about x by 20 degrees)
         p = Rotation.from_euler("x", 20, degrees=True).apply([0.05, 0.05, 0.0]) + [-0.3, -0.2, 0.5]
         mount_response(small_vehicle, [p], use_cache=False)
+
+
+def test_points_too_near_a_sheet_or_a_wire_are_refused(small_vehicle):
+    """Closer than MIN_SHEET_CLEARANCE_M to a sheet's surface or MIN_WIRE_DISTANCE_M to a wire the
+    models are not valid (a filament's field is singular; a point on the wire got 0.66 µT/A)."""
+    from vehiclemag.field.response import MIN_SHEET_CLEARANCE_M, check_points_outside
+    from _vehicles import circuit, vehicle
+
+    normal = Rotation.from_euler("x", 20, degrees=True).apply([0.0, 0.0, 1.0])
+    on_panel = Rotation.from_euler("x", 20, degrees=True).apply([0.05, 0.05, 0.0]) + [-0.3, -0.2, 0.5]
+    t_half = 0.5 * next(c.thickness_m for c in small_vehicle.components if c.name == "panel")
+    check_points_outside(small_vehicle, [on_panel + normal * (t_half + MIN_SHEET_CLEARANCE_M * 1.01)])
+    with pytest.raises(InputError, match="within 5 mm"):
+        check_points_outside(small_vehicle, [on_panel + normal * (t_half + MIN_SHEET_CLEARANCE_M * 0.99)])
+    wired = vehicle(list(small_vehicle.components), [circuit("feed", [[2.0, 0, 0], [2.0, 1.0, 0]])])
+    check_points_outside(wired, [[2.0051, 0.5, 0.0]])
+    for p in ([2.0, 0.5, 0.0], [2.004, 0.5, 0.0], [2.0, 1.003, 0.0]):
+        with pytest.raises(InputError, match="from the conductor of circuit 'feed'"):
+            check_points_outside(wired, [p])
 
 
 def test_cache_key_follows_the_physics_source(small_vehicle, tmp_path, monkeypatch):

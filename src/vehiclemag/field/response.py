@@ -131,24 +131,55 @@ def inside_part(vehicle: Vehicle, points_body_m, clearance_m: float = 1e-3) -> n
     return owner
 
 
-def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = 1e-3) -> None:
-    """Refuse points inside a solid part or inside a sheet (closer than t/2 + clearance)."""
+#: Closest a field point may come to a sheet's surface or a wire's centreline [m]. The sheet
+#: model is a uniform polarization per triangle (its field is singular at the triangles'
+#: edges) and a circuit is a filament (singular on it); a phone's magnetometer sits a few
+#: millimetres inside its case, so a point nearer than this is no point a phone can be at.
+MIN_SHEET_CLEARANCE_M = 5e-3
+MIN_WIRE_DISTANCE_M = 5e-3
+
+
+def _segment_distances(pts: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Distance of each point (P, 3) to a polyline (V, 3) [m]."""
+    a, b = vertices[:-1], vertices[1:]
+    ab = b - a
+    L2 = np.maximum((ab * ab).sum(1), 1e-30)
+    ap = pts[:, None, :] - a[None]
+    s = np.clip((ap * ab[None]).sum(2) / L2, 0.0, 1.0)
+    d = ap - s[..., None] * ab[None]
+    return np.sqrt((d * d).sum(2)).min(axis=1)
+
+
+def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = MIN_SHEET_CLEARANCE_M,
+                         wire_distance_m: float = MIN_WIRE_DISTANCE_M) -> None:
+    """Refuse points inside a solid part, within ``clearance_m`` of a sheet's surface
+    (closer than t/2 + clearance to its mid-surface), or within ``wire_distance_m`` of a
+    circuit's conductor: the models are not valid there (:data:`MIN_SHEET_CLEARANCE_M`)."""
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     owner = inside_part(vehicle, pts, clearance_m)
     bad = np.flatnonzero(owner >= 0)
     if bad.size:
         k = int(bad[0])
+        comp = vehicle.components[owner[k]]
+        where = ("inside" if comp.kind == "solid" else
+                 f"within {clearance_m * 1e3:g} mm of the surface of sheet")
         raise InputError(
-            f"point {k} {pts[k].round(4).tolist()} m (body frame) lies inside component "
-            f"{vehicle.components[owner[k]].name!r} of vehicle {vehicle.name!r}; field points "
-            "must be outside every part"
+            f"point {k} {pts[k].round(4).tolist()} m (body frame) lies {where} component "
+            f"{comp.name!r} of vehicle {vehicle.name!r}; field points must be outside every part and "
+            f"at least {clearance_m * 1e3:g} mm from a sheet (the sheet model is not valid closer)"
         )
+    for circ in vehicle.circuits:
+        d = _segment_distances(pts, circ.vertices_body_m)
+        near = np.flatnonzero(d < wire_distance_m)
+        if near.size:
+            k = int(near[0])
+            raise InputError(
+                f"point {k} {pts[k].round(4).tolist()} m (body frame) is {d[k] * 1e3:.1f} mm from the "
+                f"conductor of circuit {circ.name!r} of vehicle {vehicle.name!r}; field points must be at "
+                f"least {wire_distance_m * 1e3:g} mm from a wire (a filament's field is singular on it)"
+            )
 
 
-# --------------------------------------------------------------------------- caching
-
-
-@functools.lru_cache(maxsize=1)
 def physics_source_hash() -> str:
     """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
     and the materials): part of every solution and response cache key, so a change to the

@@ -38,6 +38,8 @@ from vehiclemag.field.discretize import Discretization, Model, discretize
 from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, near_pairs
 from vehiclemag.field.magnet_averaging import magnet_average_correction
 from vehiclemag.field.sheet import charge_field, dof_field_matrix
+from vehiclemag.field.solve_budget import check_budget
+from vehiclemag.errors import GeometryError
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle.description import Vehicle
 
@@ -287,12 +289,27 @@ class VehicleSolution:
         return m / MU0
 
 
+def check_finite_solution(x, model: Model, vehicle_name: str) -> None:
+    """Refuse a solution with NaN or inf (never cached, never used): it names the first part."""
+    bad_rows = np.flatnonzero(~np.isfinite(np.asarray(x)).all(axis=-1) if np.ndim(x) > 1 else ~np.isfinite(x))
+    if bad_rows.size == 0:
+        return
+    elem = _element_of_dof(model)[bad_rows[0]]
+    n_sheet = len(model.sheets)
+    part = model.sheets.component[elem] if elem < n_sheet else model.cells.component[elem - n_sheet]
+    raise GeometryError(f"vehicle {vehicle_name!r}: the field solution is not finite ({bad_rows.size} unknowns, "
+                        f"first in component {model.component_names[part]!r}); two parts probably occupy the "
+                        "same place (a sheet on a solid's cell centres, a zero-size element)")
+
+
 def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), model: Model | None = None) -> VehicleSolution:
     """Assemble, factor once, solve for every unit excitation."""
     t0 = time.perf_counter()
     model = discretize(vehicle, disc) if model is None else model
+    check_budget(model, vehicle.name)
     rhs = right_hand_sides(vehicle, model)
     x = solve_operator(model, disc.near_ratio, rhs, disc.magnet_average_ratio)
+    check_finite_solution(x, model, vehicle.name)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,

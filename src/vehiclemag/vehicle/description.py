@@ -19,6 +19,7 @@ import numpy as np
 import trimesh
 from scipy.spatial.transform import Rotation
 
+from vehiclemag.vehicle.geometry_checks import check_scale, check_sheets_clear_of_solids, check_solid_bodies
 from vehiclemag.errors import GeometryError, InputError
 from vehiclemag.vehicle.materials import LIBRARY, Material, get_material
 from vehiclemag.resources import meshes_dir
@@ -226,6 +227,7 @@ def check_mesh(mesh: trimesh.Trimesh, kind: str, where: str) -> trimesh.Trimesh:
             )
         if merged.volume <= 0:
             raise GeometryError(f"{where}: solid has non-positive volume (inverted normals?)")
+        check_solid_bodies(merged, where)
         return merged
     return mesh
 
@@ -339,6 +341,8 @@ def load_vehicle(path: str | Path) -> Vehicle:
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         raise InputError(f"{path}: duplicate component name(s): {', '.join(dup)}")
+    check_scale(comps, str(path))
+    check_sheets_clear_of_solids(comps, str(path))
     circuits = [_parse_circuit(c, i, path) for i, c in enumerate(doc.get("circuits", []))]
     cnames = [c.name for c in circuits]
     if len(set(cnames)) != len(cnames):
