@@ -16,6 +16,7 @@ from vehiclemag.errors import VehiclemagError
 #: Command modules, in the order ``--help`` lists them.
 COMMAND_MODULES = (
     "vehiclemag.apps.commands.vehicles",
+    "vehiclemag.apps.commands.mesh",
     "vehiclemag.apps.commands.field",
     "vehiclemag.apps.commands.routes",
     "vehiclemag.apps.commands.trajectory",
