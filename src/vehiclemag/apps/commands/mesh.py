@@ -23,8 +23,7 @@ def _positive(text: str) -> float:
 
 def register(sub) -> None:
     p = sub.add_parser("mesh", help="check a mesh file against the solver, or decimate it to the solver's resolution")
-    msub = p.add_subparsers(dest="mesh_command", metavar="ACTION")
-    msub.required = True
+    msub = p.add_subparsers(dest="mesh_command", metavar="ACTION", required=True)
     c = msub.add_parser("check", help="triangles, bodies, closed, extent and units, edge lengths, solve cost")
     c.add_argument("file", metavar="FILE")
     add_json_flag(c)
