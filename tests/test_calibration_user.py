@@ -174,3 +174,15 @@ def test_external_program_gets_what_it_declares(tmp_path):
                               name="ext").fit(data).result_
     np.testing.assert_allclose(res2.hard_iron_T, [data.b_T[0, 0], data.gravity_dir[0, 2] * 1e-6,
                                                   data.b_earth_total_T], rtol=1e-12)
+
+
+def test_users_calibrators_keep_the_calibrator_contract(level_circle, tmp_path):
+    """The contract check every built-in passes (fit returns self, params round-trip, tags agree
+    with results, refusals on degenerate data) holds for the shipped examples in both forms."""
+    from vehiclemag.estimation.calibration.checks import check_calibrator
+
+    check_calibrator(load_calibrator(f"{REPO / 'examples' / 'calibrators' / 'level_circle.py'}:fit"))
+    toml = tmp_path / "c.toml"
+    toml.write_text(f'[calibrator]\nname = "c"\ncommand = ["{level_circle}", "{{input}}", "{{meta}}", "{{output}}"]\n'
+                    'needs = ["gravity"]\n')
+    check_calibrator(load_calibrator(str(toml)))

@@ -1,4 +1,4 @@
-"""A user's calibrator in a dozen lines: level by the mean gravity, fit a circle, scale to the model.
+"""A user's calibrator in fifteen lines: level by the mean gravity, fit a circle, scale to the model.
 
     vehiclemag check smoke --calibrator examples/calibrators/level_circle.py:fit
 """
@@ -7,6 +7,8 @@ import numpy as np
 
 
 def fit(b_T, data):
+    if len(b_T) < 20 or np.ptp(b_T, axis=0).max() < 1e-6:
+        return {"status": "refused", "reason": "fewer than 20 samples, or readings that never change"}
     up = -data.gravity_dir_sensor().mean(axis=0)
     up /= np.linalg.norm(up)
     e1 = np.cross(up, [1.0, 0, 0] if abs(up[0]) < 0.9 else [0, 1.0, 0])
