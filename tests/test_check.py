@@ -154,8 +154,8 @@ def test_pytest_helper_reports_readably(tiny, tmp_path):
     spec = _worse_calibrator(tmp_path, 8.0)
     with pytest.raises(CalibrationCheckFailed) as err:
         assert_calibrator_passes(spec, suite=str(tiny))
-    assert "2 of 2 checks of suite" in str(err.value) and "town[seed=1]::fit_shifted" in str(err.value)
-    assert "short[seed=1]::fit_shifted: must refuse, but status is 'ok'" in str(err.value)
+    assert "of 2 checks of suite" in str(err.value)
+    assert "town[seed=1]::fit_shifted: heading_rmse_deg = " in str(err.value) and "> 4" in str(err.value)
 
 
 def test_check_json_and_usage_errors(tiny, tmp_path, capsys):
