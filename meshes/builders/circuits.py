@@ -6,6 +6,7 @@ standing for the spread current in the sheet. Motor phase currents are AC and om
 
 from __future__ import annotations
 
+from .ev_drive import cell_block
 from .layout import Layout
 from .model import Car, Circuit
 
@@ -58,20 +59,27 @@ def ev_circuits(car: Car, lay: Layout):
     x_ccb, z_ccb, zc, x_fw, x_hinge, zf, hw = _stations(lay)
     WB = lay.dims.size.wheelbase_m
     bp, bn = (0.30, -0.30, 0.62), (0.30, -0.20, 0.62)  # 12 V battery in the frunk, front right
-    zc_ = 0.19  # current path height inside the cell block
-    hv = [(-2.30, -0.015, 0.26), (-2.30, -0.55, zc_), (-0.50, -0.55, zc_), (-0.50, -0.18, zc_),
-          (-2.25, -0.18, zc_), (-2.25, 0.18, zc_), (-0.50, 0.18, zc_), (-0.50, 0.55, zc_),
-          (-2.30, 0.55, zc_), (-2.30, 0.015, 0.26), (-2.45, 0.015, 0.30), (-WB + 0.26, 0.015, 0.45),
-          (-WB + 0.26, -0.015, 0.45), (-2.45, -0.015, 0.30)]
+    bat = lay.dims.hv_battery
+    cx0, cx1, _, cz0, _ = cell_block(bat)
+    x_pack_front, x_pack_rear, z_lid = bat.x_m[0], bat.x_m[1], bat.z_m[1]
+    x_front, x_back, x_turn, x_out = cx0 - 0.05, cx1, cx1 + 0.05, x_pack_rear - 0.10  # serpentine ends, DC link
+    z_cells, z_term, z_link = cz0 + 0.05, z_lid - 0.02, z_lid + 0.02  # in the cells, at the terminals, DC link
+    y0, y1, y2, y3 = bat.module_strings_y_m
+    hv = [(x_back, -0.015, z_term), (x_back, y0, z_cells), (x_front, y0, z_cells), (x_front, y1, z_cells),
+          (x_turn, y1, z_cells), (x_turn, y2, z_cells), (x_front, y2, z_cells), (x_front, y3, z_cells),
+          (x_back, y3, z_cells), (x_back, 0.015, z_term), (x_out, 0.015, z_link), (-WB + 0.26, 0.015, 0.45),
+          (-WB + 0.26, -0.015, 0.45), (x_out, -0.015, z_link)]
+    x_dcdc, x_fwd = x_pack_rear + 0.15, x_pack_front - 0.20  # DC-DC converter on the pack; cable forward end
+    strings = ", ".join(f"{y:+.2f}" for y in bat.module_strings_y_m)
     car.circuits += [
         Circuit("hv_dc", hv, 60.0, "hv_dc",
                 note="one closed HV loop: pack - terminal -> four longitudinal module strings in series "
-                     "(serpentine at y = -0.55, -0.18, +0.18, +0.55 m) -> pack + terminal -> DC link to the "
+                     f"(serpentine at y = {strings} m) -> pack + terminal -> DC link to the "
                      "inverter on the rear drive unit and back, supply and return 30 mm apart; 60 A = ~21 kW "
                      "at 350 V (steady 100-110 km/h). Motor phase currents are AC and omitted."),
-        Circuit("dcdc_12v", [(-2.20, 0.05, 0.31), (-2.20, 0.05, 0.34), (-0.60, 0.05, 0.34),
+        Circuit("dcdc_12v", [(x_dcdc, 0.05, z_lid + 0.03), (x_dcdc, 0.05, z_lid + 0.06), (x_fwd, 0.05, z_lid + 0.06),
                              (x_fw + 0.05, 0.05, 0.55), bp, bn, (x_fw + 0.05, -0.05, 0.45),
-                             (-0.60, -0.05, zf - 0.01), (-2.20, -0.05, zf - 0.01)],
+                             (x_fwd, -0.05, zf - 0.01), (x_dcdc, -0.05, zf - 0.01)],
                 25.0, "dc_12v",
                 note="DC-DC converter on the pack -> 12 V cable forward along the floor centre -> 12 V battery; "
                      "return through the body floor; 25 A"),

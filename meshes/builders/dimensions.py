@@ -152,6 +152,8 @@ class HvBattery:
     can_mu_r: float  #: relative permeability of the nickel-plated steel cans
     #: demagnetizing factor of one cell can along its axis (0.10 for a cylinder of aspect 3.3)
     can_axial_demagnetizing_factor: float
+    #: y of the four longitudinal module strings the HV current runs through in series (a serpentine)
+    module_strings_y_m: tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)

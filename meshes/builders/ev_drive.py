@@ -35,11 +35,17 @@ def hv_battery(car: Car, lay: Layout):
     lid = grid_mesh(np.array([[(x, y, z1) for y in ys] for x in xs]))
     car.add("hv_battery_lid", lid, "shell", "body_steel", "hv", thickness=0.0008,
             note="HV battery lid, 0.8 mm steel (or aluminium/composite)")
-    cx0, cx1, cy, cz0, cz1 = x0 - 0.05, x1 + 0.05, yh - 0.05, z0 + 0.03, z1 - 0.05
+    cx0, cx1, cy, cz0, cz1 = cell_block(bat)
     car.materials["cell_can_array"] = cell_can_array(bat, (cx0 - cx1) * 2 * cy * (cz1 - cz0))
     car.add("hv_battery_cells", solid_box((cx0 - cx1, 2 * cy, cz1 - cz0)), "solid", "cell_can_array", "hv",
             position=((cx0 + cx1) / 2, 0.0, (cz0 + cz1) / 2),
             note="cell modules as one block with the effective (anisotropic) permeability of the steel cans")
+
+
+def cell_block(bat):
+    """The cells' block inside the tray: front and rear x, half width, bottom and top z."""
+    (x0, x1), yh, (z0, z1) = bat.x_m, bat.half_width_m, bat.z_m
+    return x0 - 0.05, x1 + 0.05, yh - 0.05, z0 + 0.03, z1 - 0.05
 
 
 def cell_can_array(bat, v_block: float) -> dict:
