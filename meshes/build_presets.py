@@ -88,6 +88,8 @@ def main(argv=None) -> int:
         car = build_car(d)
         info = write_car(car, d, args.out)
         print("\n".join(summary(car, info["triangles"], [] if args.no_check else check(car))), flush=True)
+    size = sum(f.stat().st_size for f in args.out.rglob("*") if f.is_file())
+    print(f"{args.out} total size {size / 1e6:.2f} MB")
     return 0
 
 

@@ -19,16 +19,18 @@ AXIS_MINUS_Y = [0.0, 0.0, 90.0]  # local +z -> body -y
 
 @dataclass
 class Part:
+    """One ``[[components]]`` entry: its mesh in the component frame and how it sits in the body."""
+
     name: str
     mesh: trimesh.Trimesh
-    kind: str
+    kind: str  #: "shell" (mid-surface of a sheet) or "solid" (watertight envelope)
     material: str
     group: str
-    thickness: float | None = None
-    position: tuple = (0.0, 0.0, 0.0)
-    rotation: tuple | None = None
-    remanence: tuple | None = None
-    note: str = ""
+    thickness: float | None = None  #: sheet thickness [m] of a shell
+    position: tuple = (0.0, 0.0, 0.0)  #: [m], body frame
+    rotation: tuple | None = None  #: rotation_zyx_deg
+    remanence: tuple | None = None  #: remanent polarization [T], component frame (overrides the material's)
+    note: str = ""  #: written as a comment above the component
 
     def body_mesh(self) -> trimesh.Trimesh:
         m = self.mesh.copy()
@@ -39,6 +41,8 @@ class Part:
 
 @dataclass
 class Circuit:
+    """A current path: polyline [m, body frame] carrying ``current`` [A]."""
+
     name: str
     points: list
     current: float
@@ -49,6 +53,8 @@ class Circuit:
 
 @dataclass
 class Car:
+    """What the builders fill in and ``output.write_car`` writes."""
+
     name: str
     description: str
     overall: dict  #: the [vehicle] table's size keys (length_m, width_m, height_m, wheelbase_m)
