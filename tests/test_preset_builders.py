@@ -77,6 +77,15 @@ def test_editing_the_wheelbase_moves_the_rear_axle_and_everything_on_it(builders
     assert wheelhouse.mesh.bounds[:, 0].mean() == pytest.approx(-2.6, abs=1e-9)
 
 
+def test_a_sheet_thickness_edit_reaches_the_component_and_its_note(builders, tmp_path):
+    path = _edited(tmp_path, "hatchback", "door_m = 0.0007", "door_m = 0.00075")
+    _build(builders, path, tmp_path / "out")
+    text = (tmp_path / "out" / "hatchback.toml").read_text()
+    doors = [c for c in tomllib.loads(text)["components"] if c["name"] in ("door_front_left", "door_front_right")]
+    assert [c["thickness_m"] for c in doors] == [0.00075, 0.00075]
+    assert "inner panel (0.75 mm)" in text and "inner panel (0.7 mm)" in (MESHES / "hatchback.toml").read_text()
+
+
 @pytest.mark.parametrize("old, new, message", [
     ("wheelbase_m = 2.470", "wheel_base_m = 2.470", "unknown key [size] wheel_base_m"),
     ("wheelbase_m = 2.470\n", "", "[size] wheelbase_m is missing"),
@@ -87,6 +96,7 @@ def test_editing_the_wheelbase_moves_the_rear_axle_and_everything_on_it(builders
      "[closures] hatch_glass_base_xz_m: expected an array of 2"),
     ("door_thickness_m = 0.10", "door_thickness_m = 0.10\ndeck_xz_m = [-3.0, 1.0]",
      "[closures] deck_xz_m is only allowed with [vehicle] style = 'sedan' (here 'hatch3')"),
+    ("rear_hatch_m = 0.0007\n", "", "[sheet_thickness] rear_hatch_m is required with [vehicle] style = 'hatch3'"),
     ('name = "hatchback"', 'name = "polo"', "[vehicle] name = 'polo' must be the file's name 'hatchback'"),
 ])
 def test_a_mistyped_dimensions_file_is_refused_naming_file_and_key(builders, tmp_path, old, new, message):

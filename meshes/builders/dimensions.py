@@ -178,6 +178,55 @@ class Motor:
     gears_length_m: float
 
 
+@dataclass(frozen=True, kw_only=True)
+class SheetThickness:
+    """Wall thickness of each shell part (sheet gauge, tube wall), by the part's name (pairs: without _left)."""
+
+    # parts only some cars have
+    roof_m: float | None = only_if("vehicle.roof", "steel")
+    roof_front_header_m: float | None = only_if("vehicle.roof", "glass")
+    roof_bow_m: float | None = only_if("vehicle.roof", "glass")
+    trunk_lid_m: float | None = only_if("vehicle.style", "sedan")
+    parcel_shelf_m: float | None = only_if("vehicle.style", "sedan")
+    rear_hatch_m: float | None = only_if("vehicle.style", "hatch3")
+    rear_trailing_arm_m: float | None = only_if("vehicle.style", "hatch3")
+    rear_twist_beam_m: float | None = only_if("vehicle.style", "hatch3")
+    rear_subframe_m: float | None = only_if("vehicle.style", "sedan")
+    rear_link_m: float | None = only_if("vehicle.style", "sedan")
+    wheel_rim_m: float | None = only_if("wheels.rims", "steel")
+    exhaust_pipe_m: float | None = only_if("vehicle.power", "petrol")
+    rear_muffler_m: float | None = only_if("vehicle.power", "petrol")
+    hv_battery_tray_m: float | None = only_if("vehicle.power", "ev")
+    hv_battery_lid_m: float | None = only_if("vehicle.power", "ev")
+    # parts every car has
+    roof_rail_m: float
+    a_pillar_m: float
+    b_pillar_m: float
+    c_pillar_m: float
+    sill_m: float
+    floor_pan_m: float
+    firewall_m: float
+    front_apron_m: float
+    front_rail_m: float
+    bumper_beam_m: float  #: front and rear
+    rear_end_panel_m: float
+    front_wing_m: float
+    rear_quarter_m: float
+    rear_wheelhouse_m: float
+    hood_m: float
+    door_m: float  #: outer skin and inner panel, front and rear doors
+    door_impact_beam_m: float
+    front_subframe_m: float
+    front_control_arm_m: float
+    dash_cross_beam_m: float
+    dash_beam_brace_m: float
+    steering_column_m: float  #: the jacket's wall stands in for jacket + shaft
+    seat_rail_m: float
+    front_seat_frame_m: float
+    rear_seat_cushion_frame_m: float
+    rear_backrest_panel_m: float
+
+
 @dataclass(frozen=True)
 class Dimensions:
     """Everything that differs between presets; the builders derive the rest (see ``layout``)."""
@@ -190,6 +239,7 @@ class Dimensions:
     brakes: Brakes
     wheels: Wheels
     loudspeakers: Loudspeakers
+    sheet_thickness: SheetThickness
     engine: Engine | None = only_if("vehicle.power", "petrol")
     gearbox: Gearbox | None = only_if("vehicle.power", "petrol")
     hv_battery: HvBattery | None = only_if("vehicle.power", "ev")

@@ -8,7 +8,7 @@ import numpy as np
 
 from .layout import Layout
 from .mesh import PANEL_EDGE_M, concat, grid_mesh, ndiv
-from .model import AXIS_Y, MU0, STEEL_DENSITY, Car
+from .model import AXIS_Y, MU0, STEEL_DENSITY, Car, mm
 from .shapes import solid_box, solid_cyl, solid_ring, solid_rod
 
 
@@ -18,7 +18,7 @@ def ev_drive(car: Car, lay: Layout):
 
 
 def hv_battery(car: Car, lay: Layout):
-    bat = lay.dims.hv_battery
+    bat, sheet = lay.dims.hv_battery, lay.dims.sheet_thickness
     (x0, x1), yh, (z0, z1) = bat.x_m, bat.half_width_m, bat.z_m
     xs = np.linspace(x0, x1, ndiv(abs(x1 - x0), PANEL_EDGE_M) + 1)
     ys = np.linspace(-yh, yh, ndiv(2 * yh, PANEL_EDGE_M) + 1)
@@ -28,13 +28,14 @@ def hv_battery(car: Car, lay: Layout):
     walls = [grid_mesh(np.array([[(xw, y, z) for z in zs] for y in ys])) for xw in (x0, x1)]
     walls += [grid_mesh(np.array([[(x, yw, z) for z in zs] for x in xs])) for yw in (yh, -yh)]
     tray_mesh = concat(tray, *walls)
-    car.add("hv_battery_tray", tray_mesh, "shell", "body_steel", "hv", thickness=0.0015,
-            note="HV battery enclosure: steel tray bottom + walls, 1.5 mm. Enclosure materials differ by maker "
+    car.add("hv_battery_tray", tray_mesh, "shell", "body_steel", "hv", thickness=sheet.hv_battery_tray_m,
+            note=f"HV battery enclosure: steel tray bottom + walls, {mm(sheet.hv_battery_tray_m, 1)} mm. "
+                 "Enclosure materials differ by maker "
                  "(many packs use aluminium extrusions); steel is the magnetically conservative choice - set "
                  "material = \"aluminium\" to remove it.")
     lid = grid_mesh(np.array([[(x, y, z1) for y in ys] for x in xs]))
-    car.add("hv_battery_lid", lid, "shell", "body_steel", "hv", thickness=0.0008,
-            note="HV battery lid, 0.8 mm steel (or aluminium/composite)")
+    car.add("hv_battery_lid", lid, "shell", "body_steel", "hv", thickness=sheet.hv_battery_lid_m,
+            note=f"HV battery lid, {mm(sheet.hv_battery_lid_m, 1)} mm steel (or aluminium/composite)")
     cx0, cx1, cy, cz0, cz1 = cell_block(bat)
     car.materials["cell_can_array"] = cell_can_array(bat, (cx0 - cx1) * 2 * cy * (cz1 - cz0))
     car.add("hv_battery_cells", solid_box((cx0 - cx1, 2 * cy, cz1 - cz0)), "solid", "cell_can_array", "hv",

@@ -8,7 +8,7 @@ import numpy as np
 
 from .layout import Layout
 from .mesh import PANEL_EDGE_M, grid_mesh, ndiv, polyline_nodes
-from .model import Car
+from .model import Car, mm
 
 
 def floor_pan(car: Car, lay: Layout):
@@ -49,6 +49,8 @@ def floor_pan(car: Car, lay: Layout):
         half = ([0.10, 0.20] if tunnel > 0 else []) + outer
         ys = [-v for v in half[::-1]] + [0.0] + half
         P.append([(x, y, z + tunnel_h(x, y)) for y in ys])
-    car.add("floor_pan", grid_mesh(np.array(P)), "shell", "body_steel", "body", thickness=0.0009,
-            note="front floor with transmission tunnel, heel kick, rear floor and boot floor, 0.9 mm"
-            if lay.petrol else "flat floor over the HV battery, heel kick, rear floor over the drive unit, 0.9 mm")
+    sheet = lay.dims.sheet_thickness.floor_pan_m
+    car.add("floor_pan", grid_mesh(np.array(P)), "shell", "body_steel", "body", thickness=sheet,
+            note=(f"front floor with transmission tunnel, heel kick, rear floor and boot floor, {mm(sheet, 1)} mm"
+                  if lay.petrol else
+                  f"flat floor over the HV battery, heel kick, rear floor over the drive unit, {mm(sheet, 1)} mm"))

@@ -13,6 +13,15 @@ from .mesh import mirror_y
 MU0 = 1.25663706212e-6
 STEEL_DENSITY = 7850.0  # kg/m^3
 
+
+
+def mm(length_m: float, decimals: int) -> str:
+    """A length in millimetres for a note: ``decimals`` places, more if the value needs them (0.75 mm)."""
+    v = length_m * 1000.0
+    s = f"{v:.{decimals}f}"
+    return s if abs(float(s) - v) < 1e-9 else f"{round(v, 6):g}"
+
+
 AXIS_Y = [0.0, 0.0, -90.0]  # rotation_zyx_deg taking the local +z axis to body +y
 AXIS_MINUS_Y = [0.0, 0.0, 90.0]  # local +z -> body -y
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from .ev_drive import ev_drive
 from .layout import Layout
-from .model import AXIS_Y, MU0, Car
+from .model import AXIS_Y, MU0, Car, mm
 from .shapes import oval_can, solid_box, solid_cyl, solid_rod, tube
 
 FERRITIC_STAINLESS = dict(
@@ -51,8 +51,11 @@ def exhaust(car: Car, lay: Layout):
             (x_toe - 0.30, 0.0, 0.30), (x_heel + 0.05, 0.0, 0.30), (x_heel - 0.05, -0.05, 0.28),
             (-WB + 0.45, -0.12, 0.18), (xm + 0.16, -0.15, 0.20)]
     car.materials["ferritic_stainless"] = dict(FERRITIC_STAINLESS)
+    sheet = lay.dims.sheet_thickness
     car.add("exhaust_pipe", tube(pipe, 0.025), "shell", "ferritic_stainless", "powertrain",
-            thickness=0.0012, note="exhaust down-pipe, tunnel pipe and rear pipe, 50 mm x 1.2 mm")
-    car.add("rear_muffler", oval_can(0.15, 0.09, 0.50), "shell", "ferritic_stainless", "powertrain", thickness=0.0010,
+            thickness=sheet.exhaust_pipe_m,
+            note=f"exhaust down-pipe, tunnel pipe and rear pipe, 50 mm x {mm(sheet.exhaust_pipe_m, 1)} mm")
+    car.add("rear_muffler", oval_can(0.15, 0.09, 0.50), "shell", "ferritic_stainless", "powertrain",
+            thickness=sheet.rear_muffler_m,
             position=(xm, -0.10, 0.26), rotation=AXIS_Y,
-            note="transverse rear silencer, closed oval can 300 x 180 x 500 mm, 1.0 mm")
+            note=f"transverse rear silencer, closed oval can 300 x 180 x 500 mm, {mm(sheet.rear_muffler_m, 1)} mm")
