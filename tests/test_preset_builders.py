@@ -96,6 +96,9 @@ def test_a_sheet_thickness_edit_reaches_the_component_and_its_note(builders, tmp
      "[closures] hatch_glass_base_xz_m: expected an array of 2"),
     ("door_thickness_m = 0.10", "door_thickness_m = 0.10\ndeck_xz_m = [-3.0, 1.0]",
      "[closures] deck_xz_m is only allowed with [vehicle] style = 'sedan' (here 'hatch3')"),
+    ("door_m = 0.0007", "door_m = 0.0", "[sheet_thickness] door_m: must be > 0, got 0.0"),
+    ("magnet_thickness_m = 0.013", "magnet_thickness_m = -0.013", "[loudspeakers] magnet_thickness_m: must be > 0"),
+    ("extents_m = [0.27, 0.40, 0.36]", "extents_m = [0.27, 0, 0.36]", "[engine] extents_m[1]: must be > 0, got 0"),
     ("rear_hatch_m = 0.0007\n", "", "[sheet_thickness] rear_hatch_m is required with [vehicle] style = 'hatch3'"),
     ('name = "hatchback"', 'name = "polo"', "[vehicle] name = 'polo' must be the file's name 'hatchback'"),
 ])

@@ -5,6 +5,8 @@ be (a number in the unit its name ends with, a fixed-length array, one of a few
 words). Optional fields and tables belong to one choice (a sedan's rear door, a
 petrol car's engine): they must be given exactly when that choice is made, so a
 misspelt or misplaced key is an error naming the file and the key, never ignored.
+Sizes must be > 0 (``POSITIVE_TABLES``, ``POSITIVE_WORDS``); stations and heights may
+have any sign (the body frame's origin is below the front axle).
 Add a dimension by adding a field here and using it in a builder.
 """
 
@@ -17,6 +19,10 @@ import typing
 from dataclasses import dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Literal
+
+#: numbers that must be > 0: every value of these tables, and any key with one of these words
+POSITIVE_TABLES = ("size", "sheet_thickness")
+POSITIVE_WORDS = ("thickness", "radius", "diameter", "length", "width", "extents", "count")
 
 Vec2 = tuple[float, float]
 Vec3 = tuple[float, float, float]
@@ -278,8 +284,9 @@ def _table(cls, data, file: str, where: str):
         key = _key(where, f.name)
         if f.name in data:
             tp = _unwrap_optional(hints[f.name])
+            positive = where in POSITIVE_TABLES or any(w in f.name for w in POSITIVE_WORDS)
             values[f.name] = (_table(tp, data[f.name], file, f.name) if is_dataclass(tp)
-                              else _value(data[f.name], tp, file, key))
+                              else _value(data[f.name], tp, file, key, positive))
         elif "only_if" not in f.metadata:
             raise DimensionsError(f"{file}: {key} is missing")
     return cls(**values)
@@ -291,7 +298,7 @@ def _unwrap_optional(tp):
     return tp
 
 
-def _value(value, tp, file: str, key: str):
+def _value(value, tp, file: str, key: str, positive: bool = False):
     origin = typing.get_origin(tp)
     if origin is Literal:
         if value not in typing.get_args(tp):
@@ -302,13 +309,17 @@ def _value(value, tp, file: str, key: str):
         args = typing.get_args(tp)
         if not isinstance(value, list) or len(value) != len(args):
             raise DimensionsError(f"{file}: {key}: expected an array of {len(args)}, got {value!r}")
-        return tuple(_value(v, a, file, f"{key}[{i}]") for i, (v, a) in enumerate(zip(value, args)))
+        return tuple(_value(v, a, file, f"{key}[{i}]", positive) for i, (v, a) in enumerate(zip(value, args)))
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             raise DimensionsError(f"{file}: {key}: expected a finite number, got {value!r}")
+        if positive and value <= 0:
+            raise DimensionsError(f"{file}: {key}: must be > 0, got {value!r}")
         return float(value)
     if tp is int and (isinstance(value, bool) or not isinstance(value, int)):
         raise DimensionsError(f"{file}: {key}: expected a whole number, got {value!r}")
+    if tp is int and positive and value <= 0:
+        raise DimensionsError(f"{file}: {key}: must be > 0, got {value!r}")
     if tp is str and not isinstance(value, str):
         raise DimensionsError(f"{file}: {key}: expected a string, got {value!r}")
     return value
