@@ -957,7 +957,7 @@ def build_car(p: dict) -> Car:
     col1 = (x_ccb - 0.38, 0.37, z_ccb + 0.10)
     # segments <= 0.08 m: the column jacket is the steel closest to the steering-column mount,
     # and W there converged only once its segments were <= 0.1 m (0.25 m left W 1 % off;
-    # README, mesh-refinement study)
+    # docs/studies/mesh-refinement.md)
     car.add("steering_column", tube([col0, col1], 0.025, max_seg=0.08), "shell", "body_steel", "interior",
             thickness=0.0025, note="steering column jacket tube 50 mm (2.5 mm wall stands in for jacket + shaft)")
     for side, yc in (("left", 0.37), ("right", -0.37)):
@@ -1068,8 +1068,8 @@ def build_ev_drive(car: Car, p: dict, hw: float):
     # 8 poles, not 6: the solver voxelizes solids on cubic grids, which have the 90-degree
     # symmetry of an 8-pole rotor (every pattern invariant under a quarter turn has no net
     # moment across the axis) but not the 60-degree one of a 6-pole rotor; with 6 poles the
-    # stator's induced moment came out 290 A m^2 at the default pitch and 130 A m^2 at 2/3 of it,
-    # where symmetry says ~0, and dominated b at every mount (README, mesh-refinement study)
+    # stator's induced moment comes out 290 A m^2 at the default pitch and 130 A m^2 at 2/3 of it,
+    # where symmetry says ~0, and dominates b at every mount (CHANGELOG.md, 0.1.0 and 0.2.0)
     mc = (-WB + 0.22, -0.05, 0.30)
     stack = 0.135
     car.add("motor_stator", solid_ring(0.081, 0.125, stack, sections=24), "solid", "electrical_steel", "powertrain",
@@ -1228,7 +1228,7 @@ def write_car(car: Car, p: dict) -> dict:
     s.append(comment("Body frame ISO 8855 (x forward, y left, z up, origin on the ground below the centre of "
                      f"the front axle): front bumper at x = {p['fo']:.3f}, rear bumper at "
                      f"x = {-(p['L'] - p['fo']):.3f}, rear axle at x = {-p['WB']:.3f}. Left-hand drive."))
-    s.append(comment("Body steel mu_r and thickness: DESIGN.md 3 (mu_r 200-2000, 0.7-1 mm); closed sections "
+    s.append(comment("Body steel mu_r and thickness: docs/architecture.md (mu_r 200-2000, 0.7-1 mm); closed sections "
                      "(pillars, sills, rails) are 1.2 mm HSS tubes standing for their multi-layer real sections."))
     s.append("\n[vehicle]\n")
     s.append(f"name = {fmt(car.name)}\ndescription = {fmt(car.description)}\n")

@@ -1,6 +1,6 @@
 """Synthetic calibration drives with known parameters, for the calibration tests.
 
-Measurement model (DESIGN.md §1, in the phone frame):
+Measurement model (docs/architecture.md, "Drives and sensors"; in the phone frame):
 ``b_meas = W · b_earth_phone + hard_iron + noise``, with
 ``b_earth_phone = R_phone_from_body · R_world_from_body(ψ, θ, φ)ᵀ · b_earth_world``
 (:func:`vehiclemag.frames.attitude`). Every random draw comes from the given

@@ -47,8 +47,8 @@ def test_calibrator_recovers_parameters_and_heading():
 
 
 def test_ml_beats_algebraic_on_partial_arc_high_noise():
-    # DESIGN.md §4: algebraic fits are biased as noise grows. On a 200° arc at sigma = 3 µT
-    # the bias is visible; the ML fit's centre error must be smaller on average.
+    # Algebraic fits are biased as noise grows (docs/architecture.md, "What a fit must check").
+    # On a 200° arc at sigma = 3 µT the bias is visible; the ML fit's centre error must be smaller on average.
     rng = np.random.default_rng(7)
     W2 = np.array([[1.1, 0.05], [0.05, 0.92]])
     c2 = np.array([8e-6, -3e-6])

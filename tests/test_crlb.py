@@ -15,7 +15,7 @@ def _field(n, r=30e-6, rng=None):
 def test_circle_closed_forms():
     # Uniform full circle, W = I: only the normal residual informs the centre, so
     # Var(c_x) = σ² / Σ cos² φ = 2σ²/N (Kasa/Chernov circle-fit CRB), and the heading
-    # noise term is σ/|B_h| per sample (brief, DESIGN.md §4).
+    # noise term is σ/|B_h| per sample (docs/calibration.md, "CRLB").
     n, sigma = 3600, 4e-6
     cov = crlb_hard_iron(_field(n), np.eye(2), sigma)
     np.testing.assert_allclose(np.diag(cov), 2 * sigma**2 / n, rtol=1e-9)
@@ -23,7 +23,8 @@ def test_circle_closed_forms():
     assert hb.noise_rmse_rad == pytest.approx(sigma / 30e-6, rel=1e-9)
     # The calibration part: centre (2σ²/N each axis) and shape act as ~ (2 + 3) params over N
     assert hb.calibration_rmse_rad < 0.1 * hb.noise_rmse_rad
-    # DESIGN.md §4 quotes ≈ 0.09 µT at σ = 4 µT on a 30 µT circle with 3,600 readings
+    # docs/architecture.md ("What a fit must check") quotes ≈ 0.09 µT at σ = 4 µT on a 30 µT
+    # circle with 3,600 readings
     assert np.sqrt(cov[0, 0]) * 1e6 == pytest.approx(0.094, abs=0.002)
 
 
@@ -38,7 +39,8 @@ def test_affine_known_heading_bound_is_tighter():
 
 @pytest.mark.parametrize("sigma", [0.4e-6, 4e-6])
 def test_ml_fit_attains_bound_monte_carlo(sigma):
-    """ML ellipse fit's centre RMS error within 20 % of the CRLB (DESIGN.md §4).
+    """ML ellipse fit's centre RMS error within 20 % of the CRLB (docs/architecture.md,
+    "What a fit must check").
 
     200 runs x 1,000 readings: the Monte Carlo RMS has ~3.5 % relative standard error.
     """

@@ -17,11 +17,12 @@ def evaluation(reference_drive_log):
     return evaluate_log(reference_drive_log, methods="all", train_fraction=0.3)
 
 
-# The gate of issue 5, unchanged: best heading RMSE <= 1.0° and <= 1.5x its CRLB. Measured
-# (README, "Calibration and evaluation"): best = gyro_aligned (the gyroscope links the sample
-# headings, the GNSS course fixes their offset) with the accelerometer-and-gyroscope tilt filter,
-# 0.61° = 1.15x its 0.53° CRLB; gnss_aligned (magnetometer-only shape) 0.81° = 1.53x. Before the
-# tilt filter and the gyro-aided fit the best was 1.12° = 2.1x (the accelerometer low-pass).
+# The accuracy gate: best heading RMSE <= 1.0° and <= 1.5x its CRLB. Measured (docs/validation.md,
+# "Calibrators on data with known parameters"): best = gyro_aligned (the gyroscope links the
+# sample headings, the GNSS course fixes their offset) with the accelerometer-and-gyroscope tilt
+# filter, 0.61° = 1.14x its 0.53° CRLB; gnss_aligned (magnetometer-only shape) 0.81° = 1.53x. With
+# the accelerometer low-pass tilt and magnetometer-only shapes the best is 1.12° = 2.1x
+# (docs/studies/fixed-drive-accuracy.md): the gate needs the gyroscope in both.
 def test_best_method_within_gate(evaluation):
     best = evaluation.methods[evaluation.best()]
     assert evaluation.best() == "gyro_aligned"

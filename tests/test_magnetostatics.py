@@ -3,7 +3,7 @@
 References: J.D. Jackson, Classical Electrodynamics, 3rd ed. (1999): sec. 5.10
 (uniformly magnetized sphere), 5.11 (magnetized sphere in an external field: the
 permeable sphere in a uniform field), 5.12 (spherical shell of permeable material in a
-uniform field: shielding) (also DESIGN.md sec. 3); Biot-Savart for a long straight wire.
+uniform field: shielding) (also docs/architecture.md, "Analytic references"); Biot-Savart for a long straight wire.
 """
 
 from dataclasses import replace
@@ -45,7 +45,7 @@ def test_uniformly_magnetized_sphere_is_a_dipole_outside():
 
 @pytest.mark.parametrize("mu_r, tol_finest", [(11.0, 0.05), (1001.0, 0.09)])
 def test_permeable_sphere_converges_to_analytic(mu_r, tol_finest):
-    """Permeable sphere in a uniform B0 (Jackson 5.11 / DESIGN.md 3): inside
+    """Permeable sphere in a uniform B0 (Jackson 5.11; docs/architecture.md): inside
     B = 3 mu_r/(mu_r+2) B0, outside a dipole of moment m = 4 pi a^3 (mu_r-1)/(mu_r+2) H0.
 
     Point-matched cubes on a staircase sphere converge slowly and not monotonically
@@ -59,7 +59,7 @@ def test_permeable_sphere_converges_to_analytic(mu_r, tol_finest):
     and that the inside field from the mean polarization, B_in = mu_r/chi <J>, is
     within the same tolerance. (The collocated field in one central cell is far worse,
     11 % at chi = 10 in a cell next to the centre at 912 cells, 14 % on the earlier grid: a
-    known weakness of point matching that the README states.)"""
+    known weakness of point matching that docs/validation.md states.)"""
     a = 0.1
     B0 = np.array([0.0, 0.0, 1.0])
     V = 4 / 3 * np.pi * a**3
@@ -105,7 +105,7 @@ def test_solver_matches_magpylib_material_response():
 
 
 def _shell_reference(mu_r, a, b):
-    """Spherical shell, radii a < b, in uniform B0 (DESIGN.md 3; e.g. Jackson problem 5.?
+    """Spherical shell, radii a < b, in uniform B0 (docs/architecture.md; e.g. Jackson problem 5.?
     / Landau-Lifshitz ECM sec. 30): shielding B_in/B0 = 9 mu_r / D with
     D = (2 mu_r + 1)(mu_r + 2) - 2 (a/b)^3 (mu_r - 1)^2, and an outside dipole
     m = 4 pi b^3 H0 (2 mu_r + 1)(mu_r - 1)(1 - (a/b)^3) / D."""
@@ -185,7 +185,7 @@ def _flat_panel(lx, ly, nx, ny):
 
 def test_magnet_by_panel_hard_iron_converges_under_grading():
     """The presets' hard-iron offset is dominated by loudspeaker magnets a few cm from
-    door skins (README, mesh-refinement study). Small stand-in: the woofer's ferrite ring
+    door skins (docs/studies/mesh-refinement.md). Small stand-in: the woofer's ferrite ring
     (80/30 x 13 mm, J_r = 0.39 T, 17 A m^2) 4 cm above a 1.0 x 0.6 m, 0.7 mm, mu_r = 300
     panel meshed as the presets are (0.2 m cells, 0.28 m hypotenuses); b at five points
     0.6-1 m away. No closed form exists for a finite panel; the reference is the graded
@@ -197,8 +197,8 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     grade^2). The default grading (grade 0.7, relaxed where the magnet's field is below
     0.3 mT, 378 triangles): 1.12 % averaged, 1.97 % at the centroids: the relaxation gives
     back the grading's gain on this large flat panel (the hatchback's front door with its
-    neighbours gains 4x, README). Asserts: the default within 1.5 %, averaging cuts its
-    error by at least a third, and the error falls from grade 1.0 to 0.7 to 0.35 (no
+    neighbours gains 4x, docs/studies/mesh-refinement.md). Asserts: the default within 1.5 %,
+    averaging cuts its error by at least a third, and the error falls from grade 1.0 to 0.7 to 0.35 (no
     relaxation) to below 0.25 %."""
     ring = trimesh.creation.annulus(r_min=0.015, r_max=0.04, height=0.013)
     veh = vehicle([

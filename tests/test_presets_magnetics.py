@@ -1,8 +1,8 @@
-"""The default preset, solved at the default discretization, is a plausible car (DESIGN.md 3).
+"""The default preset, solved at the default discretization, is a plausible car.
 
-DESIGN.md 3: a passenger car's magnetic moment is of order 1e2-1e3 A m^2; at a dashboard
-mount phones see hard-iron offsets of several to tens of uT and soft-iron distortions of a
-few to ~20 %. This test pins the hatchback inside generous versions of those ranges, and
+docs/architecture.md ("What a plausible vehicle looks like"): a passenger car's magnetic
+moment is of order 1e2-1e3 A m^2; at a dashboard mount phones see hard-iron offsets of
+several to tens of uT and soft-iron distortions of a few to ~20 %. This test pins the hatchback inside generous versions of those ranges, and
 checks the CLI's JSON contract on it. One solve (~20 s) shared through the session cache.
 """
 

@@ -6,7 +6,7 @@ loops, then town driving), sensor suite (AK09916, a smartphone magnetometer) and
 the drive** (:data:`vehiclemag.sensing.disturbances.STEADY_CURRENTS`: every 12 V feed and the
 alternator at their nominal currents; their constant fields fold into the hard iron).
 
-Why steady: the setting of the check (issue 5) names the vehicle, the mount, the route and the
+Why steady: the setting of the check names the vehicle, the mount, the route and the
 sensor, not load switching. A load change during the drive is a time-varying offset that no
 magnetometer-only calibration can remove (it needs a recalibration or knowledge of the
 currents); with the default process (:class:`~vehiclemag.sensing.disturbances.LoadSteps`, a few amperes

@@ -6,7 +6,7 @@
   (:mod:`vehiclemag.field.sheet`). Flat cuboid cells were tried first and
   rejected: squares of a triangle's area do not tile a curved sheet, the charges
   at their mismatched faces do not cancel, and a mu_r = 300 spherical shell's
-  shielding factor came out 2-3x wrong at 1,280 cells (see the README).
+  shielding factor came out 2-3x wrong at 1,280 cells (docs/architecture.md).
 * Solids (watertight volumes) are voxelized in their own frame on a regular grid
   that tiles the part's bounding box, about ``solid_pitch_m`` apart (finer for small
   parts, so each has at least ``min_solid_cells``; one layer as thick as the part
@@ -55,26 +55,26 @@ class Discretization:
         the error a triangle adds to the moment a magnet induces scales as
         ``|B_m| (edge / d)^2``, so the grading relaxes where the magnets' field is weak
         (a tweeter's, a multipole rotor's). Default from the study of a woofer 4 cm
-        from a door skin (tests/test_magnetostatics.py, README).
+        from a door skin (tests/test_magnetostatics.py, docs/studies/mesh-refinement.md).
     magnet_iron_pitch_m, magnet_iron_field_T : voxel pitch [m] of a permeable solid
         (mu_r >= 10) in which the permanent magnets' field (their cells as dipoles) reaches
         ``magnet_iron_field_T`` [T] (an EV motor's stator and rotor core, which the
         magnets' flux closes through: 20-140 mT at their cells; the reduction gears 25 mm
-        from the magnets see 2 mT). On the 0.08 m grid the EV's 44 mm-wall stator came
+        from the magnets see 2 mT). On the 0.08 m grid the EV's 44 mm-wall stator comes
         out as 16 cubes of twice its volume, and its induced moment, ~0 by the symmetry of
-        the 8 alternating poles, was tens of A m^2 and moved with the pitch (README).
+        the 8 alternating poles, is tens of A m^2 and moves with the pitch (CHANGELOG.md, 0.2.0).
     weak_solid_pitch_m : voxel pitch [m] of weakly magnetic solids (mu_r < 10, no
         remanence: the EV's cell-can array, mu_r 2.2-5.2), whose induced polarization is
         smooth: at 0.16 m instead of 0.08 m the EV's W at its mounts changed by < 1e-4 and
-        b by 0.001 uT, with 2,124 unknowns fewer (README).
+        b by 0.001 uT, with 2,124 unknowns fewer (docs/studies/mesh-refinement.md).
     contact_levels, contact_m : where a sheet and a permeable solid (mu_r >= 10)
         come closer than ``contact_m`` [m] (parts bolted together: a gearbox by a
         rail, a hub in a rim), the sheet triangles there are split (1 -> 4) and the
-        solid's cubes split into 8, this many times. Off by default since 0.3.0: it
-        was added when cubes reached past their parts (a gearbox 12 mm from a rail moved W
-        at the windshield by 1.7 %); with cells that tile their parts, one level changes b
+        solid's cubes split into 8, this many times. Off by default: it matters only when
+        cubes reach past their parts (a gearbox 12 mm from a rail then moves W at the
+        windshield by 1.7 %); with cells that tile their parts, one level changes b
         by <= 0.9 % (<= 0.004 uT) and W by <= 0.11 % at every preset's mounts for 3-38 %
-        more unknowns (the study's ``contact`` level, README).
+        more unknowns (the study's ``contact`` level, docs/studies/mesh-refinement.md).
     mount_grade, mount_min_edge_m : shell triangles are split until no edge exceeds
         ``mount_grade`` times their distance to the vehicle's nearest mount point, nor
         goes below ``mount_min_edge_m`` [m] (a 50 mm steering-column tube 0.1 m from its

@@ -40,7 +40,7 @@ Presets (:class:`CurrentModel`, name -> :data:`CURRENT_MODELS`):
   whole drive (traction still follows the demand). The accuracy checks' fixed drive uses
   it (:mod:`vehiclemag.drive.reference_drive`).
 * ``"toggling"`` (:data:`TOGGLING_CURRENTS`): ``dc_12v`` feeds :class:`Switching` at the
-  full nominal current (on ~60 s, off ~30 s): the former default, an upper bound.
+  full nominal current (on ~60 s, off ~30 s): an upper bound on load switching.
 
 The alternator is constant in every preset (a gap: in a car it supplies the load steps too).
 

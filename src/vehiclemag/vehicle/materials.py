@@ -91,7 +91,7 @@ LIBRARY: dict[str, Material] = {
                 "Cold-rolled low-carbon sheet (DC04/SPCC class, body-in-white panels): initial "
                 "relative permeability 200-400 at Earth-field levels; R.M. Bozorth, "
                 "Ferromagnetism (1951), Table 'initial permeability of iron and steels'; "
-                "DESIGN.md 3 gives 200-2000 for body steel. 300 is the middle of the initial range."
+                "body steel spans about 200-2000 (docs/architecture.md). 300 is the middle of the initial range."
             ),
         ),
         Material(

@@ -3,7 +3,7 @@
 * ``"algebraic"``: the direct ellipse-specific conic fit of Fitzgibbon, Pilu &
   Fisher (1999) in Halir & Flusser's (1998) numerically stable form, on data
   normalised to zero mean and unit RMS radius. Closed form, but biased as the
-  noise grows (DESIGN.md §4).
+  noise grows (docs/architecture.md, "What a fit must check").
 * ``"ml"`` (default): maximum-likelihood refinement for i.i.d. Gaussian noise,
   i.e. the orthogonal-distance fit ``min Σ|x_i - c - A u(φ_i)|²`` over the centre
   ``c``, the symmetric map ``A`` and one angle per sample, by Gauss-Newton with

@@ -6,8 +6,9 @@ a "±X" initial tolerance (offset, sensitivity, cross-axis) is taken as a ±3-si
 ``rms / sqrt(r/2)``. Figures marked *est.* are not in the data sheet (or not in the
 excerpt we could check) and are plausible values for the class of part; change them
 with ``dataclasses.replace``. The phone's own hard/soft iron (speaker/camera magnets,
-shield cans) are *est.*: DESIGN.md §3 (phones see several to tens of µT at a dashboard,
-mostly from the vehicle; a few µT to ~10 µT from the phone itself).
+shield cans) are *est.*: phones see several to tens of µT at a dashboard, mostly from the
+vehicle (docs/architecture.md, "What a plausible vehicle looks like"); a few µT to ~10 µT
+from the phone itself.
 """
 
 from __future__ import annotations
