@@ -1069,7 +1069,7 @@ def build_ev_drive(car: Car, p: dict, hw: float):
     # symmetry of an 8-pole rotor (every pattern invariant under a quarter turn has no net
     # moment across the axis) but not the 60-degree one of a 6-pole rotor; with 6 poles the
     # stator's induced moment comes out 290 A m^2 at the default pitch and 130 A m^2 at 2/3 of it,
-    # where symmetry says ~0, and dominates b at every mount (CHANGELOG.md, 0.1.0 and 0.2.0)
+    # where symmetry says ~0, and dominates b at every mount (docs/studies/mesh-refinement.md)
     mc = (-WB + 0.22, -0.05, 0.30)
     stack = 0.135
     car.add("motor_stator", solid_ring(0.081, 0.125, stack, sections=24), "solid", "electrical_steel", "powertrain",

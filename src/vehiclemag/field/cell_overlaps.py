@@ -8,7 +8,7 @@ rotor core 1 mm under its magnets) get cells that overlap: the overlap counts pe
 volume twice, and a collocation point inside another part's cell couples the two far
 more strongly than the real parts are coupled. In the sedan this made the solution
 jump under refinement (a front hub's field at the windshield mount went from 2e-4 to
-9e-2 per tesla when the pitch went from 80 to 53 mm; CHANGELOG.md, 0.2.0).
+9e-2 per tesla when the pitch went from 80 to 53 mm; docs/architecture.md).
 
 Overlaps are removed, pair by pair, after voxelization:
 

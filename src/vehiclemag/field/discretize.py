@@ -62,7 +62,7 @@ class Discretization:
         magnets' flux closes through: 20-140 mT at their cells; the reduction gears 25 mm
         from the magnets see 2 mT). On the 0.08 m grid the EV's 44 mm-wall stator comes
         out as 16 cubes of twice its volume, and its induced moment, ~0 by the symmetry of
-        the 8 alternating poles, is tens of A m^2 and moves with the pitch (CHANGELOG.md, 0.2.0).
+        the 8 alternating poles, is tens of A m^2 and moves with the pitch (docs/architecture.md).
     weak_solid_pitch_m : voxel pitch [m] of weakly magnetic solids (mu_r < 10, no
         remanence: the EV's cell-can array, mu_r 2.2-5.2), whose induced polarization is
         smooth: at 0.16 m instead of 0.08 m the EV's W at its mounts changed by < 1e-4 and
