@@ -23,7 +23,7 @@ def cross_car_beam(car: Car, lay: Layout):
 def steering_column(car: Car, lay: Layout):
     # segments <= 0.08 m: the column jacket is the steel closest to the steering-column mount,
     # and W there converged only once its segments were <= 0.1 m (0.25 m left W 1 % off;
-    # README, mesh-refinement study)
+    # docs/studies/mesh-refinement.md)
     wall = lay.dims.sheet_thickness.steering_column_m
     car.add("steering_column", tube([lay.col0, lay.col1], 0.025, max_seg=0.08), "shell", "body_steel", "interior",
             thickness=wall,

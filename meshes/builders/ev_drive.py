@@ -81,7 +81,7 @@ def rear_drive_unit(car: Car, lay: Layout):
     symmetry of an 8-pole rotor (every pattern invariant under a quarter turn has no net
     moment across the axis) but not the 60-degree one of a 6-pole rotor; with 6 poles the
     stator's induced moment came out 290 A m^2 at the default pitch and 130 A m^2 at 2/3 of it,
-    where symmetry says ~0, and dominated b at every mount (README, mesh-refinement study).
+    where symmetry says ~0, and dominated b at every mount (docs/studies/mesh-refinement.md).
     """
     m, WB = lay.dims.motor, lay.dims.size.wheelbase_m
     R, tr = lay.dims.size.tyre_radius_m, lay.dims.size.track_rear_m

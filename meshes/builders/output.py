@@ -53,7 +53,7 @@ def write_car(car: Car, dims: Dimensions, out: Path) -> dict:
                      f"the front axle): front bumper at x = {size.front_overhang_m:.3f}, rear bumper at "
                      f"x = {-(size.length_m - size.front_overhang_m):.3f}, rear axle at x = {-size.wheelbase_m:.3f}. "
                      "Left-hand drive."))
-    s.append(comment("Body steel mu_r and thickness: DESIGN.md 3 (mu_r 200-2000, 0.7-1 mm); closed sections "
+    s.append(comment("Body steel mu_r and thickness: docs/architecture.md (mu_r 200-2000, 0.7-1 mm); closed sections "
                      "(pillars, sills, rails) are 1.2 mm HSS tubes standing for their multi-layer real sections."))
     s.append("\n[vehicle]\n")
     s.append(f"name = {fmt(car.name)}\ndescription = {fmt(car.description)}\n")
