@@ -26,7 +26,8 @@ Attitude of the body in the world
 
 Magnetic heading = true heading - declination (declination positive east).
 Angles wrap with :func:`wrap_pi` to (-pi, pi] for errors and
-:func:`wrap_2pi` to [0, 2*pi) for headings.
+:func:`wrap_2pi` to [0, 2*pi) for headings; :func:`heading_coverage` is the share of
+the full turn a set of angles visits (of a drive's headings, or of a field's in-plane angle).
 
 Vectors carry their frame in their name: ``b_body_T``, ``b_earth_world_T``,
 ``b_phone_T``; rotation names read right to left: ``R_world_from_body``
@@ -55,6 +56,25 @@ def wrap_2pi(angle_rad):
     """Wrap angles [rad] to [0, 2*pi)."""
     w = np.mod(np.asarray(angle_rad, dtype=float), 2.0 * np.pi)
     return np.where(w >= 2.0 * np.pi, 0.0, w)
+
+
+#: Heading coverage counts these equal bins of the full turn (10° each).
+N_HEADING_BINS = 36
+
+
+def heading_coverage(angle_rad, n_bins: int = N_HEADING_BINS) -> float:
+    """Share of the ``n_bins`` equal bins of the full turn holding at least one of the angles [rad].
+
+    >>> heading_coverage(np.radians([0.0, 5.0, 95.0, 185.0, -5.0]))   # bins 0, 9, 18 and 35 of 36
+    0.1111111111111111
+    >>> heading_coverage(np.linspace(0.0, 2 * np.pi, 1000))
+    1.0
+    """
+    a = np.mod(np.asarray(angle_rad, dtype=float), 2 * np.pi)
+    if a.size == 0:
+        return 0.0
+    bins = np.minimum((a / (2 * np.pi) * n_bins).astype(int), n_bins - 1)
+    return float(np.unique(bins).size) / n_bins
 
 
 def attitude(heading_rad, pitch_rad=0.0, roll_rad=0.0) -> Rotation:

@@ -22,7 +22,7 @@ import json
 import sys
 import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -142,29 +142,24 @@ def run_demo(out="vehiclemag-demo", *, vehicle=defaults.DEFAULT_VEHICLE, mount=d
              duration_s: float = DEMO_DURATION_S, rate_hz: float = defaults.DEFAULT_RATE_HZ, seed: int = 1,
              train_fraction: float = 0.3, traffic: bool = True, quiet: bool = False) -> DemoResult:
     from vehiclemag.apps import plotting
+    from vehiclemag.chain import DriveChain
     from vehiclemag.evaluation.evaluate import evaluate_log
-    from vehiclemag.apps.experiments import _drive
-    from vehiclemag.field.response import mount_response
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.sensing.sensors import resolve_suite
-    from vehiclemag.vehicle.description import resolve_vehicle
 
     out = Path(out)
     (out / "figures").mkdir(parents=True, exist_ok=True)
     secs = {}
-    suite = resolve_suite(sensor)
-    m = resolve_mount(mount)
-    veh = resolve_vehicle(vehicle)
-    point = m.position_body_m(veh)
+    chain = DriveChain(vehicle=vehicle, mount=mount, scenario=scenario, sensor=sensor, duration_s=duration_s,
+                       rate_hz=rate_hz, seed=seed, traffic=traffic)
+    veh, m, suite = chain.vehicle, chain.mount, chain.sensor
     with Step(f"vehicle field at the {m.name} mount of {veh.name} (solved once, then cached)", quiet=quiet) as s:
-        response = mount_response(veh, [point])
-        tm = _drive.traffic_model(veh) if traffic else None
+        response = chain.response()
+        chain = replace(chain, traffic=chain.traffic_model() or False)
     secs["field"] = s.seconds
     with Step(f"SUMO drive: {scenario}, {duration_s:g} s at {rate_hz:g} Hz", quiet=quiet) as s:
-        traj = _drive.trajectory(scenario, duration_s=duration_s, rate_hz=rate_hz, seed=seed)
+        traj = chain.trajectory()
     secs["drive"] = s.seconds
     with Step(f"sensors: {suite.name} suite, traffic {'on' if traffic else 'off'}", quiet=quiet) as s:
-        log = _drive.simulate_log(veh, m, traj, suite, seed, response=response, traffic=tm)
+        log = chain.run(trajectory=traj, response=response).log
         log_path = log.save_parquet(out / "log.parquet")
     secs["simulate"] = s.seconds
     with Step("calibrate every method on the first "

@@ -33,21 +33,6 @@ def reference_drive(duration_s: float = DURATION_S, seed: int = SEED, rate_hz: f
                     currents=CURRENTS):
     """Simulate the fixed drive (as ``vehiclemag drive --currents steady`` does with the other
     defaults) -> SensorLog. ``currents``: a preset name or a ``CurrentModel``."""
-    from vehiclemag.drive import scenarios, sumo
-    from vehiclemag.sensing.disturbances import TrafficModel, resolve_currents
-    from vehiclemag.field.response import mount_response, vehicle_solution
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.drive.resample import drive_trajectory
-    from vehiclemag.sensing.simulate import SimulationOptions, simulate
-    from vehiclemag.vehicle.description import resolve_vehicle
+    from vehiclemag.chain import DriveChain
 
-    sc = scenarios.get(defaults.DEFAULT_SCENARIO)
-    mount = resolve_mount(defaults.DEFAULT_MOUNT)
-    vehicle = resolve_vehicle(defaults.DEFAULT_VEHICLE)
-    vehicle.mount(mount.point)
-    traj = drive_trajectory(sc, duration_s=duration_s, rate_hz=rate_hz, seed=seed,
-                            options=sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND))
-    response = mount_response(vehicle, [mount.position_body_m(vehicle)])
-    traffic = TrafficModel.from_solution(vehicle_solution(vehicle))
-    return simulate(vehicle, mount, traj, defaults.DEFAULT_SENSOR, seed, response=response,
-                    options=SimulationOptions(currents=resolve_currents(currents), traffic=traffic))
+    return DriveChain(duration_s=duration_s, rate_hz=rate_hz, seed=seed, currents=currents).run().log

@@ -38,7 +38,7 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 from vehiclemag.sensing.parquet_file import META_KEY, read_table
-from vehiclemag.frames import attitude
+from vehiclemag.frames import attitude, heading_coverage
 
 _G = 9.80665
 
@@ -137,13 +137,6 @@ _SAMPLE_FIELDS = ("segment", "x_m", "y_m", "z_m", "lon_deg", "lat_deg", "alt_m",
                   "roll_rad", "speed_mps", "accel_long_mps2", "accel_lat_mps2", "yaw_rate_rps", "convergence_rad")
 _NEIGHBOUR_FIELDS = ("neighbour_id", "neighbour_class", "neighbour_x_m", "neighbour_y_m", "neighbour_heading_rad",
                      "neighbour_length_m")
-
-
-def heading_coverage(heading_rad, bin_deg: float = 10.0) -> float:
-    """Share of ``360/bin_deg`` heading bins visited by at least one sample."""
-    nbins = int(round(360.0 / bin_deg))
-    idx = np.floor(np.mod(np.degrees(np.asarray(heading_rad)), 360.0) / bin_deg).astype(int) % nbins
-    return float(np.unique(idx).size / nbins)
 
 
 def summarize(traj: Trajectory) -> dict:

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from vehiclemag.apps.batch import store
-from vehiclemag.apps.batch.evaluate import STATUS
+from vehiclemag.apps.batch.scores import STATUS
 from vehiclemag.apps.batch.spec import FACTORS
 from vehiclemag.errors import InputError
 

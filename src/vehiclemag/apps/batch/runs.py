@@ -1,4 +1,4 @@
-"""Runs of a batch: stable ids, and the run function (SUMO drive → simulate → evaluate → one row).
+"""Runs of a batch: stable ids, and the run function (the drive chain with its evaluation → one row).
 
 A run id is the SHA-256 (first 20 hex digits) of the run's full configuration: every
 factor (a vehicle and a route by the hash of their files, not only their names), the
@@ -25,7 +25,7 @@ import traceback
 from dataclasses import dataclass
 
 from vehiclemag import __version__
-from vehiclemag.apps.batch.evaluate import STATUS, evaluate
+from vehiclemag.apps.batch.scores import STATUS, method_scores
 from vehiclemag.apps.batch.spec import FACTORS, BatchSpec, RunSpec
 
 #: Result columns that differ between two identical runs (timing, where it ran).
@@ -102,19 +102,15 @@ def _vehicle(source: str, content_hash: str):
 
 @functools.lru_cache(maxsize=16)
 def _response(source: str, content_hash: str, mount: str):
-    from vehiclemag.field.response import mount_response
-    from vehiclemag.vehicle.mount import resolve_mount
+    from vehiclemag.chain import response_at_mount
 
-    v = _vehicle(source, content_hash)
-    m = resolve_mount(mount)
-    return mount_response(v, [m.position_body_m(v)])
+    return response_at_mount(_vehicle(source, content_hash), mount)
 
 @functools.lru_cache(maxsize=8)
 def _traffic(source: str, content_hash: str):
-    from vehiclemag.sensing.disturbances import TrafficModel
-    from vehiclemag.field.response import vehicle_solution
+    from vehiclemag.chain import traffic_model_of
 
-    return TrafficModel.from_solution(vehicle_solution(_vehicle(source, content_hash)))
+    return traffic_model_of(_vehicle(source, content_hash))
 
 def _scenario(route):
     from vehiclemag.drive import scenarios
@@ -139,31 +135,27 @@ def prepare_vehicle(source: str, content_hash: str, mounts: tuple[str, ...], tra
     return {"vehicle": source, "seconds": time.perf_counter() - t0}
 
 def simulate_run(cfg: RunConfig):
-    """The sensor log of one run (and its trajectory)."""
-    from vehiclemag.drive import sumo
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.drive.resample import drive_trajectory
-    from vehiclemag.sensing.simulate import SimulationOptions, simulate
+    """The drive of one run, evaluated (a :class:`vehiclemag.chain.DriveResult`)."""
+    from vehiclemag.chain import DriveChain
 
     r = cfg.run
-    sc = _scenario(r.route)
-    options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND)
+    traffic = _traffic(r.vehicle.source, r.vehicle.content_hash) if r.traffic else False
+    chain = DriveChain(vehicle=_vehicle(r.vehicle.source, r.vehicle.content_hash), mount=r.mount,
+                       scenario=_scenario(r.route), sensor=r.sensor, duration_s=r.duration_s, rate_hz=r.rate_hz,
+                       seed=r.seed, traffic=traffic)
     with _SUMO_LOCK:
-        traj = drive_trajectory(sc, duration_s=r.duration_s, rate_hz=r.rate_hz, seed=r.seed, options=options)
-    vehicle = _vehicle(r.vehicle.source, r.vehicle.content_hash)
-    response = _response(r.vehicle.source, r.vehicle.content_hash, r.mount)
-    traffic = _traffic(r.vehicle.source, r.vehicle.content_hash) if r.traffic else None
-    log = simulate(vehicle, resolve_mount(r.mount), traj, r.sensor, r.seed, response=response,
-                   options=SimulationOptions(traffic=traffic))
-    return log, traj
+        traj = chain.trajectory()
+    return chain.run(trajectory=traj, response=_response(r.vehicle.source, r.vehicle.content_hash, r.mount),
+                     evaluate={"methods": list(cfg.methods), "train_fraction": cfg.train_fraction})
 
 def compute_row(cfg: RunConfig) -> dict:
     """The result row of one run (raises on failure)."""
     import numpy as np
 
     t0, c0 = time.perf_counter(), time.process_time()
-    log, traj = simulate_run(cfg)
-    scores = evaluate(log, cfg.methods, cfg.train_fraction)
+    drive = simulate_run(cfg)
+    log, traj = drive.log, drive.trajectory
+    scores = method_scores(drive.evaluation, cfg.methods)
     row = cfg.config_columns()
     for m in cfg.methods:
         for k in cfg.metrics:

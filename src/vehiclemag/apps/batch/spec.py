@@ -85,7 +85,9 @@ class RouteRef:
 
 
 @dataclass(frozen=True)
-class Evaluation:
+class EvaluationSpec:
+    """What to score per run: the calibrators, the metrics kept and the calibration share."""
+
     methods: tuple[str, ...]
     metrics: tuple[str, ...]
     train_fraction: float
@@ -110,7 +112,7 @@ class BatchSpec:
     name: str
     source: Path | None
     runs: tuple[RunSpec, ...]
-    evaluation: Evaluation
+    evaluation: EvaluationSpec
     text_hash: str = ""
 
     @property
@@ -319,8 +321,8 @@ def _names(table, key, noun, known, *, default, all_names, w):
     return names
 
 
-def _evaluation(table: dict, w: _Where) -> Evaluation:
-    from vehiclemag.apps.batch.evaluate import DEFAULT_METHODS, METHODS, METRICS
+def _evaluation(table: dict, w: _Where) -> EvaluationSpec:
+    from vehiclemag.apps.batch.scores import DEFAULT_METHODS, METHODS, METRICS
 
     _check_keys(table, _EVAL_KEYS, "[evaluation]", w)
     methods = _names(table, "methods", "method", METHODS, default="all", all_names=list(DEFAULT_METHODS), w=w)
@@ -330,7 +332,7 @@ def _evaluation(table: dict, w: _Where) -> Evaluation:
     tf = table.get("train_fraction", 0.3)
     if isinstance(tf, bool) or not isinstance(tf, (int, float)) or not 0 < tf < 1:
         raise w.error("evaluation.train_fraction", f"{tf!r}: expected a fraction in (0, 1)")
-    return Evaluation(tuple(dict.fromkeys(methods)), tuple(dict.fromkeys(metrics)), float(tf))
+    return EvaluationSpec(tuple(dict.fromkeys(methods)), tuple(dict.fromkeys(metrics)), float(tf))
 
 
 def parse(doc: dict, *, source=None, base: Path | None = None, text_hash: str = "") -> BatchSpec:

@@ -1,4 +1,4 @@
-"""``vehiclemag drive``: SUMO drive + vehicle + mount + sensors -> a sensor log (Parquet)."""
+"""``vehiclemag drive``: the drive chain (:class:`vehiclemag.chain.DriveChain`) -> a sensor log (Parquet)."""
 
 from __future__ import annotations
 
@@ -40,55 +40,32 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from vehiclemag.drive import scenarios, sumo
-    from vehiclemag.sensing.disturbances import TrafficModel, resolve_currents
-    from vehiclemag.field.response import mount_response, vehicle_solution
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.drive.resample import drive_trajectory
-    from vehiclemag.sensing.sensors import resolve_suite
-    from vehiclemag.sensing.simulate import SimulationOptions, simulate
-    from vehiclemag.vehicle.description import resolve_vehicle
+    from vehiclemag.chain import DriveChain
+    from vehiclemag.drive import scenarios
 
     if args.net:
         sc = scenarios.from_files(args.net, args.routes, ego_id=args.ego, anchor=args.anchor)
     else:
         if args.routes or args.anchor or args.ego:
             raise InputError("--routes/--anchor/--ego go with --net, not with --scenario")
-        sc = scenarios.get(args.scenario or defaults.DEFAULT_SCENARIO)
-    suite = resolve_suite(args.sensor)  # check the cheap inputs before driving
-    mount = resolve_mount(args.mount)
-    vehicle = None if args.vehicle.lower() == "none" else resolve_vehicle(args.vehicle)
-    if vehicle is not None:
-        vehicle.mount(mount.point)
-    options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND)
-    traj = drive_trajectory(sc, duration_s=args.duration, rate_hz=args.rate, seed=args.seed, options=options)
-    response, traffic = None, None
-    if vehicle is not None:
-        response = mount_response(vehicle, [mount.position_body_m(vehicle)])
-    if not args.no_traffic and (vehicle is not None or args.traffic_vehicle):
-        tv = resolve_vehicle(args.traffic_vehicle) if args.traffic_vehicle else vehicle
-        traffic = TrafficModel.from_solution(vehicle_solution(tv))
-    log = simulate(vehicle, mount, traj, suite, args.seed, response=response,
-                   options=SimulationOptions(currents=resolve_currents(args.currents), traffic=traffic))
+        sc = args.scenario or defaults.DEFAULT_SCENARIO
+    chain = DriveChain(vehicle=None if args.vehicle.lower() == "none" else args.vehicle, mount=args.mount,
+                       scenario=sc, sensor=args.sensor, duration_s=args.duration, rate_hz=args.rate,
+                       seed=args.seed, currents=args.currents, traffic=not args.no_traffic,
+                       traffic_vehicle=args.traffic_vehicle)
+    result = chain.run()
+    log = result.log
     path = log.save_parquet(args.out)
     if args.csv:
         log.save_csv(args.csv)
-    s = log.summary()
-    c = log.constants
-    tb = np.linalg.norm(log.truth["b_traffic_phone_T"], axis=1)
-    summary = dict(
-        s, out=str(path), scenario=sc.name, vehicle=None if vehicle is None else vehicle.name, mount=mount.name,
-        sensor=suite.name, rate_hz=args.rate, seed=args.seed, distance_m=traj.summary()["distance_m"],
-        hard_iron_body_uT=(c["hard_iron_body_T"] * 1e6).tolist(),
-        hard_iron_body_norm_uT=float(np.linalg.norm(c["hard_iron_body_T"]) * 1e6),
-        soft_iron_body=c["soft_iron_body"].tolist(), soft_iron_eff=c["soft_iron_eff"].tolist(),
-        traffic_max_uT=float(tb.max() * 1e6) if len(tb) else 0.0,
-    )
+    s, c = log.summary(), log.constants
+    summary = {**s, "out": str(path), **result.summary()}
     if args.json:
         print_json(summary)
         return 0
     print(f"wrote {path}: {s['mag_samples']} samples at {args.rate:g} Hz ({s['duration_s']:.0f} s, "
-          f"{summary['distance_m'] / 1000:.2f} km), {summary['vehicle'] or 'free space'} / {mount.name} / {suite.name}")
+          f"{summary['distance_m'] / 1000:.2f} km), {summary['vehicle'] or 'free space'} / {summary['mount']} / "
+          f"{summary['sensor']}")
     print(f"  at the mount (body frame): |b| = {summary['hard_iron_body_norm_uT']:.1f} uT, W = "
           + np.array2string(c["soft_iron_body"], precision=3, suppress_small=True).replace("\n", ""))
     print(f"  raw |B| {s['mag_norm_min_uT']:.1f} .. {s['mag_norm_max_uT']:.1f} uT; axis min "

@@ -13,10 +13,12 @@ experiment             what it measures
                        switched 12 V loads, and what the online estimator recovers
 =====================  ===========================================================
 
-Each module declares ``PARAMETERS`` (its configuration schema, see
-:mod:`vehiclemag.apps.experiments.config`) and ``run(params, ctx) -> Output``; the runner
-(:func:`vehiclemag.apps.experiments.runner.run_experiment`) validates the file once and writes
-``DIR/tables`` (CSV and Parquet), ``DIR/figures`` (PNG) and ``DIR/summary.md``.
+The ``disturbances`` experiment lives in :mod:`~vehiclemag.apps.experiments.disturbance_study`
+(the disturbance models it varies are :mod:`vehiclemag.sensing.disturbances`). Each module
+declares ``PARAMETERS`` (its configuration schema, see :mod:`vehiclemag.apps.experiments.config`)
+and ``run(params, ctx) -> Output``; the runner (:func:`vehiclemag.apps.experiments.runner.run_experiment`)
+validates the file once and writes ``DIR/tables`` (CSV and Parquet), ``DIR/figures`` (PNG) and
+``DIR/summary.md``. Every simulated drive goes through :class:`vehiclemag.chain.DriveChain`.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ EXPERIMENTS = {
     "seed_monte_carlo": "vehiclemag.apps.experiments.seed_monte_carlo",
     "mount_placement": "vehiclemag.apps.experiments.mount_placement",
     "route_coverage": "vehiclemag.apps.experiments.route_coverage",
-    "disturbances": "vehiclemag.apps.experiments.disturbances",
+    "disturbances": "vehiclemag.apps.experiments.disturbance_study",
 }
 
 

@@ -21,12 +21,13 @@ Named mounts are ranked by that RMSE (their own orientation from :mod:`vehiclema
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
+from vehiclemag.chain import DriveChain, traffic_model_of
 from vehiclemag.errors import InputError
-
 from vehiclemag.evaluation.evaluate import METHODS
-from vehiclemag.apps.experiments import _drive
 from vehiclemag.apps.experiments._progress import parallel_map
 from vehiclemag.apps.experiments.config import Param, all_of, fraction, non_empty, one_of, positive
 from vehiclemag.apps.experiments.runner import Output, markdown_table
@@ -55,23 +56,31 @@ PARAMETERS = (
 _SHARED: dict = {}
 
 
+def _with_point(vehicle, name: str, point_body_m):
+    """``vehicle`` with one more mount point (same content hash: the field solution is shared)."""
+    from vehiclemag.vehicle.description import MountPoint
+
+    mounts = dict(vehicle.mounts)
+    mounts[name] = MountPoint(name, np.asarray(point_body_m, float), "grid point")
+    return replace(vehicle, mounts=mounts)
+
+
 def _evaluate_at(task):
     """(vehicle index, label, point (3,), orientation) -> best heading RMSE and the method."""
-    from vehiclemag.evaluation.evaluate import evaluate_log
     from vehiclemag.field.response import MountResponse
     from vehiclemag.vehicle.mount import Mount, orientation
 
     vi, label, point, orient, W, b, C = task
     sh = _SHARED
-    veh = _drive.with_point(sh["vehicles"][vi], "_grid", point)
+    veh = _with_point(sh["vehicles"][vi], "_grid", point)
     rot, lab = orientation(orient)
     m = Mount(label, "_grid", rot, lab)
     resp = MountResponse(veh.name, np.asarray(point, float)[None], np.asarray(W)[None], np.asarray(b)[None],
                          np.asarray(C)[None], veh.circuit_names(), 0, sh["disc"])
-    log = _drive.simulate_log(veh, m, sh["traj"], sh["sensor"], sh["seed"], response=resp,
-                              traffic=sh["traffic"][vi])
+    drive = replace(sh["chain"], vehicle=veh, mount=m, traffic=sh["traffic"][vi] or False).run(
+        trajectory=sh["traj"], response=resp)
     try:
-        ev = evaluate_log(log, methods=sh["methods"], train_fraction=sh["train_fraction"])
+        ev = drive.evaluate(methods=sh["methods"], train_fraction=sh["train_fraction"])
     except InputError as err:
         # e.g. a point beside a magnet or a cable where the part saturates: the point is
         # recorded with its reason, the map shows no heading there, the run goes on
@@ -106,12 +115,13 @@ def run(p: dict, ctx) -> Output:
     from vehiclemag.field.discretize import Discretization
     from vehiclemag.field.response import cabin_grid, mount_response
     from vehiclemag.vehicle.mount import preset_mount
-    from vehiclemag.sensing.sensors import resolve_suite
     from vehiclemag.vehicle.description import resolve_vehicle
 
     vehicles = [resolve_vehicle(v) for v in p["vehicles"]]
-    suite = resolve_suite(p["sensor"])
-    traj = _drive.trajectory(p["scenario"], duration_s=p["duration_s"], rate_hz=p["rate_hz"], seed=ctx.seed)
+    # the standard drive without a vehicle: each point's drive puts the vehicle and the mount in
+    chain = DriveChain(vehicle=None, scenario=p["scenario"], sensor=p["sensor"], duration_s=p["duration_s"],
+                       rate_hz=p["rate_hz"], seed=ctx.seed)
+    traj = chain.trajectory()
     grid_rows, mount_rows, tasks, where = [], [], [], []
     maps = {}
     for vi, veh in enumerate(vehicles):
@@ -154,9 +164,9 @@ def run(p: dict, ctx) -> Output:
                           mresp.circuits_T_per_A[q]))
             where.append(("mount", len(mount_rows) - 1))
 
-    _SHARED.update(vehicles=vehicles, traj=traj, sensor=suite, seed=ctx.seed, methods=p["methods"],
+    _SHARED.update(vehicles=vehicles, chain=chain, traj=traj, methods=p["methods"],
                    train_fraction=p["train_fraction"], disc=Discretization(),
-                   traffic=[_drive.traffic_model(v) if p["traffic"] else None for v in vehicles])
+                   traffic=[traffic_model_of(v) if p["traffic"] else None for v in vehicles])
     results = parallel_map(_evaluate_at, tasks, workers=ctx.workers, label="mount_placement drives",
                            quiet=ctx.quiet)
     for (kind, i), res in zip(where, results):

@@ -13,11 +13,13 @@ parameter errors. "Long enough" is the shortest L from which the best method sta
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
-from vehiclemag.estimation.calibration.diagnostics import heading_coverage
+from vehiclemag.chain import DriveChain
 from vehiclemag.evaluation.evaluate import DEFAULT_METHODS, METHODS
-from vehiclemag.apps.experiments import _drive
+from vehiclemag.frames import heading_coverage
 from vehiclemag.apps.experiments._progress import parallel_map
 from vehiclemag.apps.experiments.config import Param, all_of, non_empty, one_of, positive
 from vehiclemag.apps.experiments.runner import Output, markdown_table
@@ -40,6 +42,24 @@ PARAMETERS = (
 _SHARED: dict = {}
 
 
+def _slice_log(log, t_start_s: float, t_end_s: float):
+    """The part of ``log`` with reported times in [t_start_s, t_end_s) on every stream (truth with mag)."""
+    from vehiclemag.sensing.sensor_log import SensorLog, Stream
+
+    def cut(s, mask):
+        return Stream(s.name, {k: np.asarray(v)[mask] for k, v in s.columns.items()}, s.labels)
+
+    mm = (log.mag.t_s >= t_start_s) & (log.mag.t_s < t_end_s)
+    kw = {"mag": cut(log.mag, mm)}
+    for name in ("acc", "gyro", "gnss"):
+        s = getattr(log, name)
+        if s is not None:
+            kw[name] = cut(s, (s.t_s >= t_start_s) & (s.t_s < t_end_s))
+    if log.truth is not None:
+        kw["truth"] = cut(log.truth, mm)
+    return SensorLog(constants=dict(log.constants), metadata=log.metadata, **kw)
+
+
 def _evaluate(task):
     from vehiclemag.evaluation.evaluate import evaluate_log
 
@@ -47,7 +67,7 @@ def _evaluate(task):
     log = _SHARED["logs"][sc]
     test_s = _SHARED["test_s"]
     t0 = float(log.mag.t_s[0])
-    part = _drive.slice_log(log, t0, t0 + length + test_s)
+    part = _slice_log(log, t0, t0 + length + test_s)
     ev = evaluate_log(part, methods=_SHARED["methods"], train_fraction=length / (length + test_s))
     tr = part.truth["t_true_s"] < ev.t_split_s
     psi = np.asarray(part.truth["heading_rad"])[tr]
@@ -63,17 +83,14 @@ def _evaluate(task):
 
 def run(p: dict, ctx) -> Output:
     from vehiclemag.apps import plotting
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.vehicle.description import resolve_vehicle
 
-    veh = resolve_vehicle(p["vehicle"])
-    mount = resolve_mount(p["mount"])
-    tm = _drive.traffic_model(veh) if p["traffic"] else None
-    total = max(p["calibration_s"]) + p["test_s"]
-    logs = {}
-    for sc in p["scenarios"]:
-        traj = _drive.trajectory(sc, duration_s=total, rate_hz=p["rate_hz"], seed=ctx.seed)
-        logs[sc] = _drive.simulate_log(veh, mount, traj, p["sensor"], ctx.seed, traffic=tm)
+    chain = DriveChain(vehicle=p["vehicle"], mount=p["mount"], scenario=p["scenarios"][0], sensor=p["sensor"],
+                       duration_s=max(p["calibration_s"]) + p["test_s"], rate_hz=p["rate_hz"], seed=ctx.seed,
+                       traffic=p["traffic"])
+    veh, mount = chain.vehicle, chain.mount
+    chain = replace(chain, traffic=chain.traffic_model() or False)  # one traffic model for every scenario
+    response = chain.response()
+    logs = {sc: replace(chain, scenario=sc).run(response=response).log for sc in p["scenarios"]}
     _SHARED.update(logs=logs, test_s=p["test_s"], methods=p["methods"])
     tasks = [(sc, float(L)) for sc in p["scenarios"] for L in sorted(p["calibration_s"])]
     rows = [r for rs in parallel_map(_evaluate, tasks, workers=ctx.workers, label="route_coverage fits",

@@ -12,18 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vehiclemag.frames import N_HEADING_BINS, heading_coverage  # noqa: F401 (N_HEADING_BINS: online.py)
+
 from .result import Diagnostics
-
-N_HEADING_BINS = 36  # 10° bins
-
-
-def heading_coverage(angle_rad) -> float:
-    """Share of the 36 ten-degree bins holding at least one of the angles [rad]."""
-    a = np.mod(np.asarray(angle_rad, dtype=float), 2 * np.pi)
-    if a.size == 0:
-        return 0.0
-    bins = np.minimum((a / (2 * np.pi) * N_HEADING_BINS).astype(int), N_HEADING_BINS - 1)
-    return float(np.unique(bins).size) / N_HEADING_BINS
 
 
 def coverage_of_plane(v_plane) -> float:

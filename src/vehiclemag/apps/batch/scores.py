@@ -1,9 +1,10 @@
-"""The one place the batch runner meets the evaluation: a log in, ``{method: {metric: value}}`` out.
+"""The one place the batch runner reads the evaluation: an evaluation in, ``{method: {metric: value}}`` out.
 
-It calls :func:`vehiclemag.evaluation.evaluate.evaluate_log` (time split at ``train_fraction``,
-truth reference, tilt from the accelerometer and gyroscope, the mount known) and keeps its
-``as_dict()`` contract per method: numbers (None -> NaN, so every result column is a
-float), the text ``status`` (ok / flagged / refused) and, if asked for, ``reason``.
+The evaluation is that of the drive chain (:meth:`vehiclemag.chain.DriveChain.run` with
+``evaluate``: :func:`vehiclemag.evaluation.evaluate_log` with the time split at
+``train_fraction``, truth reference, tilt from the accelerometer and gyroscope, the mount
+known). Its ``as_dict()`` contract is kept per method: numbers (None -> NaN, so every result
+column is a float), the text ``status`` (ok / flagged / refused) and, if asked for, ``reason``.
 """
 
 from __future__ import annotations
@@ -30,9 +31,9 @@ def _value(key, v):
     return float(v)
 
 
-def evaluate(log, methods, train_fraction: float) -> dict[str, dict]:
-    """``{method: {metric: float | str}}`` for every method of ``methods``."""
-    d = _ev.evaluate_log(log, methods=list(methods), train_fraction=train_fraction).as_dict()
+def method_scores(evaluation, methods) -> dict[str, dict]:
+    """``{method: {metric: float | str}}`` of ``evaluation`` for every method of ``methods``."""
+    d = evaluation.as_dict()
     out = {}
     for m in methods:
         e = d["methods"].get(m, {})

@@ -1,4 +1,6 @@
-"""Heading error against traffic, EV traction current and switched 12 V loads; what the online estimator recovers.
+"""The ``disturbances`` experiment: heading error against traffic, EV traction current and switched
+12 V loads, and what the online estimator recovers (the disturbance models themselves are
+:mod:`vehiclemag.sensing.disturbances`).
 
 One factor at a time, on one drive per vehicle (``scenario``, ``duration_s``, ``sensor``),
 each run with every other source off (no traffic, no current in any circuit) so that
@@ -27,9 +29,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from vehiclemag.chain import DriveChain
 from vehiclemag.sensing.disturbances import Constant, CurrentModel, Powertrain, Switching, Traction
 from vehiclemag.evaluation.evaluate import DEFAULT_METHODS, METHODS
-from vehiclemag.apps.experiments import _drive
 from vehiclemag.apps.experiments._progress import parallel_map
 from vehiclemag.apps.experiments.config import Param, all_of, fraction, non_empty, non_negative, one_of, positive
 from vehiclemag.apps.experiments.runner import Output, markdown_table
@@ -94,25 +96,24 @@ _SHARED: dict = {}
 
 
 def _run_one(task):
-    from vehiclemag.evaluation.evaluate import evaluate_log
-
     vi, factor, level = task
     sh = _SHARED
-    veh, resp, traj = sh["vehicles"][vi], sh["responses"][vi], sh["trajs"][vi]
-    traffic = None
+    chain, resp = sh["chains"][vi], sh["responses"][vi]
+    traffic = False
     if factor == "traffic" and level > 0:
         tm = sh["traffic"][vi]
         traffic = replace(tm, remanent_Am2=tm.remanent_Am2 * level, induced_Am2_per_T=tm.induced_Am2_per_T * level)
-    log = _drive.simulate_log(veh, sh["mount"], traj, sh["sensor"], sh["seed"], response=resp, traffic=traffic,
-                              currents=current_model(factor, level))
+    drive = replace(chain, traffic=traffic, currents=current_model(factor, level)).run(
+        trajectory=sh["traj"], response=resp,
+        evaluate={"methods": sh["methods"], "train_fraction": sh["train_fraction"]})
+    log, ev = drive.log, drive.evaluation
     tr = log.truth
     dist = np.linalg.norm(np.asarray(tr["b_traffic_phone_T"]), axis=1)
     cur = np.asarray(tr["currents_A"]) @ np.asarray(log.constants["circuits_eff_T_per_A"]) \
         if "currents_A" in tr else np.zeros((len(dist), 3))
     disturbance = np.linalg.norm(cur, axis=1) + dist  # |field of the factor| at the phone (upper bound) [T]
-    ev = evaluate_log(log, methods=sh["methods"], train_fraction=sh["train_fraction"])
     rows = []
-    base = {"vehicle": veh.name, "factor": factor, "level": level,
+    base = {"vehicle": chain.vehicle.name, "factor": factor, "level": level,
             "disturbance_rms_uT": float(np.sqrt(np.mean(disturbance**2)) / 1e-6),
             "disturbance_max_uT": float(disturbance.max() / 1e-6)}
     for name, m in ev.as_dict()["methods"].items():
@@ -122,18 +123,14 @@ def _run_one(task):
 
 def run(p: dict, ctx) -> Output:
     from vehiclemag.apps import plotting
-    from vehiclemag.field.response import mount_response
-    from vehiclemag.vehicle.mount import resolve_mount
-    from vehiclemag.sensing.sensors import resolve_suite
-    from vehiclemag.vehicle.description import resolve_vehicle
 
-    vehicles = [resolve_vehicle(v) for v in p["vehicles"]]
-    mount = resolve_mount(p["mount"])
-    responses = [mount_response(v, [mount.position_body_m(v)]) for v in vehicles]
-    traj = _drive.trajectory(p["scenario"], duration_s=p["duration_s"], rate_hz=p["rate_hz"], seed=ctx.seed)
-    _SHARED.update(vehicles=vehicles, responses=responses, trajs=[traj] * len(vehicles), mount=mount,
-                   sensor=resolve_suite(p["sensor"]), seed=ctx.seed, methods=p["methods"],
-                   train_fraction=p["train_fraction"], traffic=[_drive.traffic_model(v) for v in vehicles])
+    chains = [DriveChain(vehicle=v, mount=p["mount"], scenario=p["scenario"], sensor=p["sensor"],
+                         duration_s=p["duration_s"], rate_hz=p["rate_hz"], seed=ctx.seed) for v in p["vehicles"]]
+    vehicles = [c.vehicle for c in chains]
+    mount = chains[0].mount
+    traj = chains[0].trajectory()  # one SUMO drive shared by every vehicle (same scenario and seed)
+    _SHARED.update(chains=chains, responses=[c.response() for c in chains], traj=traj, methods=p["methods"],
+                   train_fraction=p["train_fraction"], traffic=[c.traffic_model() for c in chains])
     factors = {"traffic": p["traffic_levels"], "traction": p["traction_levels"], "loads_12v": p["load_levels"]}
     tasks, skipped = [], []
     for vi, v in enumerate(vehicles):
