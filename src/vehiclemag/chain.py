@@ -62,9 +62,10 @@ class DriveChain:
     traffic_vehicle : the vehicle whose moment the neighbours carry (as ``vehicle``).
     sumo : :class:`~vehiclemag.drive.sumo.SumoOptions` (default: routes extended at their end).
 
-    >>> chain = DriveChain(vehicle=None, scenario="rural_road", duration_s=20.0, rate_hz=10.0, seed=3)
-    >>> chain.vehicle is None, chain.mount.name, chain.sensor.name
-    (True, 'dashboard', 'AK09916')
+    >>> DriveChain(vehicle=None, scenario="rural_road", duration_s=20.0, rate_hz=10.0, seed=3)
+    ... # doctest: +NORMALIZE_WHITESPACE
+    DriveChain(vehicle=None, mount='dashboard', scenario='rural_road', sensor='AK09916',
+               duration_s=20.0, rate_hz=10.0, seed=3, traffic=True)
     >>> DriveChain(vehicle=None, sensor="no_such_part", duration_s=20.0, seed=3)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
@@ -106,6 +107,15 @@ class DriveChain:
                 raise InputError(f"DriveChain.{name}: expected a finite number > 0, got {v!r}")
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)):
             raise InputError(f"DriveChain.seed: expected an integer, got {self.seed!r}")
+
+    def __repr__(self) -> str:
+        # the resolved inputs by name: a Vehicle's or a SensorSuite's own repr runs to pages
+        traffic = self.traffic if isinstance(self.traffic, (bool, np.bool_)) else f"<{type(self.traffic).__name__}>"
+        tv = "" if self.traffic_vehicle is None else f", traffic_vehicle={self.traffic_vehicle.name!r}"
+        return (f"DriveChain(vehicle={None if self.vehicle is None else self.vehicle.name!r}, "
+                f"mount={self.mount.name!r}, scenario={self.scenario.name!r}, sensor={self.sensor.name!r}, "
+                f"duration_s={self.duration_s!r}, rate_hz={self.rate_hz!r}, seed={self.seed!r}, "
+                f"traffic={traffic}{tv})")
 
     # ------------------------------------------------------------------ stages
 
@@ -162,7 +172,12 @@ class DriveChain:
 
 def response_at_mount(vehicle, mount):
     """The :class:`~vehiclemag.field.response.MountResponse` of ``vehicle`` at ``mount``'s point
-    (solved once per vehicle, then read from the cache); W = I, b = 0 for ``vehicle=None``."""
+    (solved once per vehicle, then read from the cache); W = I, b = 0 for ``vehicle=None``.
+
+    >>> r = response_at_mount(None, "dashboard")
+    >>> r.soft_iron[0].tolist(), r.hard_iron_T[0].tolist()
+    ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0])
+    """
     from vehiclemag.field.response import mount_response
     from vehiclemag.sensing.simulate import free_space_response
     from vehiclemag.vehicle.mount import resolve_mount
@@ -198,6 +213,10 @@ class DriveResult:
     response: Any
     log: Any
     evaluation: Any = None
+
+    def __repr__(self) -> str:
+        ev = "" if self.evaluation is None else f", evaluation of {', '.join(self.evaluation.methods)}"
+        return f"DriveResult({self.chain!r}: {len(self.log)} magnetometer samples{ev})"
 
     def evaluate(self, **kwargs):
         """Evaluate calibrators on the log (:func:`vehiclemag.evaluation.evaluate_log` with

@@ -1,6 +1,7 @@
-"""The ``disturbances`` experiment: heading error against traffic, EV traction current and switched
-12 V loads, and what the online estimator recovers (the disturbance models themselves are
-:mod:`vehiclemag.sensing.disturbances`).
+"""Heading error against traffic, EV traction current and switched 12 V loads; what the online estimator recovers.
+
+This is the experiment named ``disturbances`` in its TOML; the disturbance models it varies are
+:mod:`vehiclemag.sensing.disturbances`.
 
 One factor at a time, on one drive per vehicle (``scenario``, ``duration_s``, ``sensor``),
 each run with every other source off (no traffic, no current in any circuit) so that
