@@ -5,7 +5,8 @@
    cached): samples per second, all streams (mag, acc, gyro, GNSS, truth) together.
    Median of 3 runs.
 2. The whole 1-hour drive at 100 Hz: SUMO, resampling, the (cached) mount response and
-   traffic model, simulate and Parquet write, as ``vehiclemag drive`` does it.
+   traffic model, simulate and Parquet write: the stages of :class:`vehiclemag.chain.DriveChain`,
+   which ``vehiclemag drive`` runs.
 
 The vehicle solve (tens of seconds the first time) is done before timing; the cache is
 ``$VEHICLEMAG_CACHE`` or ``~/.cache/vehiclemag``.
@@ -20,44 +21,34 @@ import os
 import platform
 import tempfile
 import time
+from dataclasses import replace
 
 import numpy as np
 
-from vehiclemag.drive import scenarios
-from vehiclemag.sensing.disturbances import TrafficModel
-from vehiclemag.field.response import mount_response, vehicle_solution
-from vehiclemag.vehicle.mount import resolve_mount
-from vehiclemag.drive.resample import drive_trajectory
-from vehiclemag.sensing.simulate import SimulationOptions, simulate
-from vehiclemag.drive.sumo import RouteEnd, SumoOptions
-from vehiclemag.vehicle.description import resolve_vehicle
+from vehiclemag.chain import DriveChain
+from vehiclemag.field.response import vehicle_solution
 
 DURATION_S = 3600.0
 RATE_HZ = 100.0
 
 
-def _drive():
-    return drive_trajectory(scenarios.get("calibration_town"), duration_s=DURATION_S, rate_hz=RATE_HZ, seed=1,
-                            options=SumoOptions(on_route_end=RouteEnd.EXTEND))
-
-
 def main():
-    veh = resolve_vehicle("hatchback")
-    mount = resolve_mount("dashboard")
+    chain = DriveChain(vehicle="hatchback", mount="dashboard", scenario="calibration_town", sensor="AK09916",
+                       duration_s=DURATION_S, rate_hz=RATE_HZ, seed=1)
     t0 = time.perf_counter()
-    sol = vehicle_solution(veh)  # warm the cache (not timed below)
-    resp = mount_response(veh, [mount.position_body_m(veh)])
+    sol = vehicle_solution(chain.vehicle)  # warm the cache (not timed below)
+    resp = chain.response()
     warm_s = time.perf_counter() - t0
 
-    # 2. the whole drive, response cached
+    # 2. the whole drive, response cached: the chain's stages one by one, timed
     out = os.path.join(tempfile.mkdtemp(), "drive.parquet")
     t0 = time.perf_counter()
-    traj = _drive()
+    traj = chain.trajectory()
     t_sumo = time.perf_counter() - t0
-    resp2 = mount_response(veh, [mount.position_body_m(veh)])
-    traffic = TrafficModel.from_solution(vehicle_solution(veh))
+    resp2 = chain.response()
+    chain = replace(chain, traffic=chain.traffic_model())
     t1 = time.perf_counter()
-    log = simulate(veh, mount, traj, "AK09916", 1, response=resp2, options=SimulationOptions(traffic=traffic))
+    log = chain.run(trajectory=traj, response=resp2).log
     t_sim = time.perf_counter() - t1
     t2 = time.perf_counter()
     log.save_parquet(out)
@@ -69,7 +60,7 @@ def main():
     walls = []
     for _ in range(3):
         t1 = time.perf_counter()
-        simulate(veh, mount, traj, "AK09916", 1, response=resp, options=SimulationOptions(traffic=traffic))
+        chain.run(trajectory=traj, response=resp)
         walls.append(time.perf_counter() - t1)
     wall = float(np.median(walls))
     s = log.summary()
