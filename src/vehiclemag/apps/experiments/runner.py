@@ -102,7 +102,8 @@ def write_table(rows: list, directory: Path, name: str) -> tuple[Path, Path]:
     return csv, parquet
 
 
-def _markdown_table(rows, keys=None, *, digits=4, max_rows=40) -> str:
+def markdown_table(rows, keys=None, *, digits=4, max_rows=40) -> str:
+    """Rows (dicts of scalars) as a Markdown table: floats to ``digits`` significant digits, NaN as a dash."""
     keys = keys or list(dict.fromkeys(k for r in rows for k in r))
 
     def fmt(v):
@@ -117,9 +118,6 @@ def _markdown_table(rows, keys=None, *, digits=4, max_rows=40) -> str:
     if len(rows) > max_rows:
         lines.append(f"\n({len(rows) - max_rows} more rows in the CSV)")
     return "\n".join(lines)
-
-
-markdown_table = _markdown_table
 
 
 def run_experiment(config, out, *, workers: int = 1, quiet: bool = False) -> RunResult:
