@@ -47,7 +47,7 @@ def test_scenario_toml_errors_name_the_file_and_field(tmp_path):
     with pytest.raises(InputError, match="missing field 'name'"):
         scenarios.load(d)
     (d / "scenario.toml").write_text('name = [\n')
-    with pytest.raises(InputError, match="malformed TOML"):
+    with pytest.raises(InputError, match="not valid TOML"):
         scenarios.load(d)
     with pytest.raises(InputError, match="shipped scenarios are"):
         scenarios.get("no_such_town")

@@ -19,10 +19,10 @@ read (:mod:`vehiclemag.drive.georef`, :mod:`vehiclemag.drive.sumo`).
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from vehiclemag import config_check as cc
 from vehiclemag.errors import InputError
 from vehiclemag.drive.georef import NetGeoref
 from vehiclemag.resources import routes_dir
@@ -78,10 +78,7 @@ def _require(table: dict, key: str, typ, source: Path):
 def _number(table: dict, key: str, source: Path, default=None):
     if key not in table:
         return default
-    value = table[key]
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise InputError(f"{source}: field {key!r} = {value!r}, expected a number")
-    return float(value)
+    return cc.number(table[key], f"{source}: field {key!r}")
 
 
 def load(path) -> Scenario:
@@ -91,10 +88,7 @@ def load(path) -> Scenario:
         path = path / "scenario.toml"
     if not path.is_file():
         raise InputError(f"scenario file {path}: not found")
-    try:
-        table = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"scenario file {path}: malformed TOML ({err})") from None
+    table = cc.read_toml(path, f"scenario file {path}")
     folder = path.parent
     name = _require(table, "name", str, path)
     net = folder / _require(table, "net", str, path)

@@ -58,7 +58,7 @@ streams share the row clock. ``docs/log-formats.md`` has a worked example.
 
 from __future__ import annotations
 
-import tomllib
+from vehiclemag.config_check import read_toml
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -136,10 +136,7 @@ def read_mapping(path) -> CsvMapping:
     path = Path(path)
     if not path.is_file():
         raise InputError(f"mapping {path}: not found")
-    try:
-        doc = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"mapping {path}: not valid TOML ({err})") from None
+    doc = read_toml(path, f"mapping {path}")
     for sec, value in doc.items():
         if sec not in _SECTIONS:
             raise InputError(f"mapping {path}: unknown section/key {sec!r}; expected one of {sorted(_SECTIONS)}")

@@ -11,7 +11,6 @@ from __future__ import annotations
 import hashlib
 import json
 import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -19,6 +18,7 @@ import numpy as np
 import trimesh
 from scipy.spatial.transform import Rotation
 
+from vehiclemag import config_check as cc
 from vehiclemag.errors import GeometryError, InputError
 from vehiclemag.vehicle.materials import LIBRARY, Material, get_material
 from vehiclemag.resources import meshes_dir
@@ -150,13 +150,7 @@ def _check_keys(table: dict, allowed: set, where: str, path: Path) -> None:
 
 
 def _vector(value, n: int, where: str, path: Path) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{path}: {where} must be a list of {n} numbers, got {value!r}") from None
-    if arr.shape != (n,) or not np.all(np.isfinite(arr)):
-        raise InputError(f"{path}: {where} must be a list of {n} finite numbers, got {value!r}")
-    return arr
+    return np.array(cc.vector(value, n, f"{path}: {where}"), dtype=float)
 
 
 def _material_from_table(name: str, table: dict, where: str, path: Path) -> Material:
@@ -164,13 +158,14 @@ def _material_from_table(name: str, table: dict, where: str, path: Path) -> Mate
     if "mu_r" not in table:
         raise InputError(f"{path}: {where} needs mu_r (relative permeability)")
     mu = table["mu_r"]
-    mu = _vector(mu, 3, f"{where}.mu_r", path) if isinstance(mu, list) else mu
+    mu = (_vector(mu, 3, f"{where}.mu_r", path) if isinstance(mu, list)
+          else cc.number(mu, f"{path}: {where}.mu_r"))
     try:
         return Material(
             name=name,
             mu_r=mu,
             remanence_T=_vector(table.get("remanence_T", [0, 0, 0]), 3, f"{where}.remanence_T", path),
-            ferromagnetic=bool(table.get("ferromagnetic", True)),
+            ferromagnetic=cc.boolean(table.get("ferromagnetic", True), f"{path}: {where}.ferromagnetic"),
             source=str(table.get("source", "")),
         )
     except InputError as err:
@@ -244,9 +239,7 @@ def _parse_component(comp: dict, index: int, base: Path, path: Path, local_mater
     if kind == "shell":
         if thickness is None:
             raise InputError(f"{path}: {where}: a shell needs thickness_m")
-        if not (isinstance(thickness, (int, float)) and np.isfinite(thickness) and thickness > 0):
-            raise InputError(f"{path}: {where}: thickness_m must be > 0, got {thickness!r}")
-        thickness = float(thickness)
+        thickness = cc.number(thickness, f"{path}: {where}: thickness_m", positive=True, unit="m")
     elif thickness is not None:
         raise InputError(f"{path}: {where}: thickness_m applies to shells only (kind = \"shell\")")
     mat = comp.get("material")
@@ -288,18 +281,14 @@ def _parse_circuit(circ: dict, index: int, path: Path) -> Circuit:
     name = circ.get("name")
     if not isinstance(name, str) or not _NAME_RE.match(name):
         raise InputError(f"{path}: {where}.name must be a name, got {name!r}")
-    pts = np.asarray(circ.get("points_m", []), dtype=float)
-    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 2 or not np.all(np.isfinite(pts)):
-        raise InputError(
-            f"{path}: circuit {name!r}: points_m must be a list of at least two [x, y, z] points [m]"
-        )
+    pts = np.array(cc.points(circ.get("points_m", []), f"{path}: circuit {name!r}: points_m", min_count=2),
+                   dtype=float)
     seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     if np.any(seg <= 0):
         raise InputError(f"{path}: circuit {name!r}: points_m has repeated consecutive points")
-    current = circ.get("current_A", 0.0)
-    if not (isinstance(current, (int, float)) and np.isfinite(current)):
-        raise InputError(f"{path}: circuit {name!r}: current_A must be a number [A]")
-    return Circuit(name, pts, float(current), bool(circ.get("closed", False)), str(circ.get("kind", "")))
+    current = cc.number(circ.get("current_A", 0.0), f"{path}: circuit {name!r}: current_A", unit="A")
+    closed = cc.boolean(circ.get("closed", False), f"{path}: circuit {name!r}: closed")
+    return Circuit(name, pts, current, closed, str(circ.get("kind", "")))
 
 
 def _file_hash(paths: list[Path], params: dict) -> str:
@@ -313,25 +302,24 @@ def _file_hash(paths: list[Path], params: dict) -> str:
 def load_vehicle(path: str | Path) -> Vehicle:
     """Load a vehicle TOML file (or a preset name, see :func:`resolve_vehicle`)."""
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise InputError(f"vehicle file {path} not found")
-    try:
-        doc = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"{path}: not valid TOML: {err}") from None
+    doc = cc.read_toml(path, f"vehicle file {path}")
     _check_keys(doc, _TOP_KEYS, "the top level", path)
     head = doc.get("vehicle")
     if not isinstance(head, dict) or "name" not in head:
         raise InputError(f"{path}: a [vehicle] table with a name is required")
     _check_keys(head, _VEHICLE_KEYS, "[vehicle]", path)
     local = {}
-    for mname, table in doc.get("materials", {}).items():
+    for mname, table in cc.table(doc.get("materials", {}), f"{path}: [materials]").items():
+        table = cc.table(table, f"{path}: [materials.{mname}]")
         if mname in LIBRARY:
             raise InputError(f"{path}: [materials.{mname}] shadows the built-in material {mname!r}")
         local[mname] = _material_from_table(mname, table, f"[materials.{mname}]", path)
     base = path.parent
     comps = [
-        _parse_component(c, i, base, path, local) for i, c in enumerate(doc.get("components", []))
+        _parse_component(c, i, base, path, local)
+        for i, c in enumerate(cc.table_array(doc.get("components", []), f"{path}: components", "components"))
     ]
     if not comps:
         raise InputError(f"{path}: a vehicle needs at least one [[components]] entry")
@@ -339,12 +327,14 @@ def load_vehicle(path: str | Path) -> Vehicle:
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
         raise InputError(f"{path}: duplicate component name(s): {', '.join(dup)}")
-    circuits = [_parse_circuit(c, i, path) for i, c in enumerate(doc.get("circuits", []))]
+    circuits = [_parse_circuit(c, i, path)
+                for i, c in enumerate(cc.table_array(doc.get("circuits", []), f"{path}: circuits", "circuits"))]
     cnames = [c.name for c in circuits]
     if len(set(cnames)) != len(cnames):
         raise InputError(f"{path}: duplicate circuit names in {cnames}")
     mounts = {}
-    for mname, table in doc.get("mounts", {}).items():
+    for mname, table in cc.table(doc.get("mounts", {}), f"{path}: [mounts]").items():
+        table = cc.table(table, f"{path}: [mounts.{mname}]")
         _check_keys(table, _MOUNT_KEYS, f"[mounts.{mname}]", path)
         if "position_m" not in table:
             raise InputError(f"{path}: [mounts.{mname}] needs position_m")
@@ -356,7 +346,7 @@ def load_vehicle(path: str | Path) -> Vehicle:
     cabin = doc.get("cabin")
     cmin = cmax = None
     if cabin is not None:
-        _check_keys(cabin, _CABIN_KEYS, "[cabin]", path)
+        _check_keys(cc.table(cabin, f"{path}: [cabin]"), _CABIN_KEYS, "[cabin]", path)
         cmin = _vector(cabin.get("min_m"), 3, "[cabin].min_m", path)
         cmax = _vector(cabin.get("max_m"), 3, "[cabin].max_m", path)
         if np.any(cmax <= cmin):
@@ -372,7 +362,8 @@ def load_vehicle(path: str | Path) -> Vehicle:
         cabin_max_m=cmax,
         source=path.resolve(),
         content_hash=_file_hash([path] + mesh_files, {}),
-        dimensions_m={k: head[k] for k in ("length_m", "width_m", "height_m", "wheelbase_m") if k in head},
+        dimensions_m={k: cc.number(head[k], f"{path}: [vehicle].{k}", positive=True, unit="m")
+                      for k in ("length_m", "width_m", "height_m", "wheelbase_m") if k in head},
     )
 
 

@@ -36,11 +36,11 @@ before any run starts.
 from __future__ import annotations
 
 import hashlib
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from vehiclemag.drive import defaults
+from vehiclemag import config_check as cc
 from vehiclemag.errors import InputError
 
 #: Factors of a run, in the order of the result columns.
@@ -54,6 +54,9 @@ _TOP_KEYS = {"name", "description", "grid", "runs", "evaluation"}
 _EVAL_KEYS = {"methods", "metrics", "train_fraction"}
 _ROUTE_KEYS = {"name", "net", "routes", "ego", "anchor", "anchor_alt_m"}
 MAX_RATE_HZ = 1000.0
+#: More runs than this in one spec is refused before any is built (a grid is a product: one
+#: typo in a seed count can ask for 10^8 runs, gigabytes before the first one starts).
+MAX_RUNS = 100_000
 
 
 @dataclass(frozen=True)
@@ -129,6 +132,10 @@ class _Where:
 
     def error(self, entry: str, message: str) -> InputError:
         return InputError(f"batch spec {self.source}: {entry}: {message}")
+
+    def at(self, entry: str) -> str:
+        """The prefix of a :mod:`vehiclemag.config_check` message about ``entry``."""
+        return f"batch spec {self.source}: {entry}"
 
 
 def _file_hash(paths) -> str:
@@ -232,19 +239,16 @@ class _Resolver:
                 raise self.w.error(f"{entry}.{key}", f"file {f} not found")
         anchor = value.get("anchor")
         if anchor is not None:
-            if (not isinstance(anchor, list) or len(anchor) != 2
-                    or not all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in anchor)):
+            if not isinstance(anchor, list) or len(anchor) != 2:
                 raise self.w.error(entry + ".anchor", f"{anchor!r}: expected [lon_deg, lat_deg]")
-            anchor = (float(anchor[0]), float(anchor[1]))
+            anchor = tuple(cc.vector(anchor, 2, self.w.at(entry + ".anchor")))
         ego = value.get("ego")
         if ego is not None and not isinstance(ego, str):
             raise self.w.error(entry + ".ego", f"{ego!r}: expected a vehicle id")
         label = value.get("name", net.name.removesuffix(".net.xml"))
         if not isinstance(label, str) or not label:
             raise self.w.error(entry + ".name", f"{label!r}: expected a name")
-        alt = value.get("anchor_alt_m", 0.0)
-        if isinstance(alt, bool) or not isinstance(alt, (int, float)):
-            raise self.w.error(entry + ".anchor_alt_m", f"{alt!r}: expected a number [m]")
+        alt = cc.number(value.get("anchor_alt_m", 0.0), self.w.at(entry + ".anchor_alt_m"), unit="m")
         return RouteRef(label, net=str(net.resolve()), routes=tuple(str(r.resolve()) for r in route_files),
                         ego=ego, anchor=anchor, anchor_alt_m=float(alt),
                         content_hash=_file_hash([net, *route_files]))
@@ -266,12 +270,12 @@ class _Resolver:
         return int(value)
 
     def duration_s(self, value, entry: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0 or value != value:
-            raise self.w.error(entry, f"{value!r}: expected a drive length > 0 [s]")
+        if not cc.is_number(value) or not 0 < value < float("inf"):
+            raise self.w.error(entry, f"{value!r}: expected a drive length > 0 [s], finite")
         return float(value)
 
     def rate_hz(self, value, entry: str) -> float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value <= MAX_RATE_HZ:
+        if not cc.is_number(value) or not 0 < value <= MAX_RATE_HZ:
             raise self.w.error(entry, f"{value!r}: expected a sample rate in (0, {MAX_RATE_HZ:g}] [Hz]")
         return float(value)
 
@@ -291,16 +295,32 @@ def _levels(grid: dict, name: str, w: _Where) -> list:
     if name == "seed" and isinstance(value, dict):
         _check_keys(value, {"first", "count"}, entry, w)
         first, count = value.get("first", 1), value.get("count")
-        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise w.error(entry + ".count", f"{count!r}: expected an integer >= 1")
+        if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_RUNS:
+            raise w.error(entry + ".count", f"{count!r}: expected an integer in [1, {MAX_RUNS:,}] "
+                                            "(the most runs one spec may hold)")
         if isinstance(first, bool) or not isinstance(first, int):
             raise w.error(entry + ".first", f"{first!r}: expected an integer")
-        return list(range(first, first + count))
+        return range(first, first + count)  # checked one by one as a factor; never a list of 10^5 ints
     if not isinstance(value, list):
         value = [value]
     if not value:
         raise w.error(entry, "an empty list (a grid factor needs at least one value)")
     return value
+
+
+def _check_run_count(grid: dict, n_explicit: int, w: _Where) -> None:
+    """Refuse a spec of more than :data:`MAX_RUNS` runs from the level counts, before building any."""
+    sizes = {n: len(_levels(grid, n, w)) for n in FACTORS if n in grid}
+    total = n_explicit
+    product = 1
+    for n in sizes.values():
+        product *= n
+    total += product if grid else 0
+    if total > MAX_RUNS:
+        factors = " x ".join(f"{k} {v:,}" for k, v in sizes.items() if v > 1) or "1"
+        raise w.error("the top level", f"{total:,} runs ({factors} in [grid]"
+                                       + (f", plus {n_explicit:,} [[runs]]" if n_explicit else "")
+                                       + f"); at most {MAX_RUNS:,} runs per spec: split it into several")
 
 
 def _names(table, key, noun, known, *, default, all_names, w):
@@ -341,7 +361,7 @@ def parse(doc: dict, *, source=None, base: Path | None = None, text_hash: str = 
     _check_keys(doc, _TOP_KEYS, "the top level", w)
     res = _Resolver(Path(base) if base is not None else Path.cwd(), w)
     grid = doc.get("grid")
-    explicit = doc.get("runs", [])
+    explicit = cc.table_array(doc.get("runs", []), w.at("runs"), "runs")
     if grid is None and not explicit:
         raise w.error("the top level", "no runs: give a [grid] table, [[runs]] entries, or both")
     combos: list[tuple[dict, dict]] = []  # (values, entry name per factor)
@@ -349,6 +369,7 @@ def parse(doc: dict, *, source=None, base: Path | None = None, text_hash: str = 
         if not isinstance(grid, dict):
             raise w.error("grid", "expected a table of factor lists")
         _check_keys(grid, set(FACTORS), "[grid]", w)
+        _check_run_count(grid, len(explicit), w)
         levels = {}
         for name in FACTORS:
             if name in grid:
@@ -359,11 +380,9 @@ def parse(doc: dict, *, source=None, base: Path | None = None, text_hash: str = 
                 levels[name] = [(res.factor(name, FACTOR_DEFAULTS[name], f"default {name}"), f"default {name}")]
         for combo in itertools.product(*(levels[n] for n in FACTORS)):
             combos.append(({n: c[0] for n, c in zip(FACTORS, combo)}, {n: c[1] for n, c in zip(FACTORS, combo)}))
-    if not isinstance(explicit, list):
-        raise w.error("runs", "expected [[runs]] tables")
+    if len(explicit) > MAX_RUNS:
+        raise w.error("runs", f"{len(explicit):,} [[runs]]; at most {MAX_RUNS:,} runs per spec: split it")
     for i, table in enumerate(explicit):
-        if not isinstance(table, dict):
-            raise w.error(f"runs[{i}]", "expected a table")
         _check_keys(table, set(FACTORS), f"runs[{i}]", w)
         values, entries = {}, {}
         for name in FACTORS:
@@ -386,11 +405,5 @@ def parse(doc: dict, *, source=None, base: Path | None = None, text_hash: str = 
 def load(path) -> BatchSpec:
     """Read and validate a batch spec TOML file."""
     path = Path(path)
-    if not path.is_file():
-        raise InputError(f"batch spec {path}: not found")
-    text = path.read_text()
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"batch spec {path}: malformed TOML ({err})") from None
-    return parse(doc, source=path, base=path.parent, text_hash=hashlib.sha256(text.encode()).hexdigest())
+    doc = cc.read_toml(path, f"batch spec {path}")
+    return parse(doc, source=path, base=path.parent, text_hash=hashlib.sha256(path.read_bytes()).hexdigest())

@@ -18,11 +18,11 @@ defaults and resolves paths relative to the configuration file.
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from vehiclemag import config_check as cc
 from vehiclemag.errors import InputError
 
 _MISSING = object()
@@ -83,11 +83,11 @@ def _coerce(kind: str, value, where: str, base: Path):
         raise InputError(f"{where}: expected {expected}, got {type(value).__name__} {value!r}")
 
     if kind == "int":
-        if isinstance(value, bool) or not isinstance(value, int):
+        if not cc.is_number(value) or not isinstance(value, int):
             fail("an integer")
         return int(value)
     if kind == "float":
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if not cc.is_number(value):
             fail("a number")
         return float(value)
     if kind == "str":
@@ -196,8 +196,5 @@ def load_config(path) -> ExperimentConfig:
     path = Path(path)
     if not path.is_file():
         raise InputError(f"experiment configuration {path}: not found")
-    try:
-        doc = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"{path}: not valid TOML: {err}") from None
+    doc = cc.read_toml(path, f"experiment configuration {path}")
     return config_from_dict(doc, path=path)
