@@ -8,7 +8,9 @@ the cache folder and are moved into place with ``os.replace``, so two processes
 writing one entry never leave a half-written file (the last complete write wins,
 and both wrote the same content).
 
-The folder is ``$VEHICLEMAG_CACHE`` if set, else ``~/.cache/vehiclemag``.
+The folder is ``$VEHICLEMAG_CACHE`` if set, else ``~/.cache/vehiclemag``. The cache is an
+optimisation only: a folder that cannot be made, read or written (read-only, full disk) is a
+:class:`~vehiclemag.errors.CacheWarning` and a miss, never the loss of a computed answer.
 """
 
 from __future__ import annotations
@@ -17,12 +19,14 @@ import hashlib
 import json
 import os
 import tempfile
+import warnings
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
 from vehiclemag import __version__
+from vehiclemag.errors import CacheWarning
 
 #: Bump when the layout of cached entries changes.
 FORMAT_VERSION = 1
@@ -70,25 +74,42 @@ def path_for(kind: str, key: str) -> Path:
     return cache_dir() / f"{kind}-{key[:32]}.npz"
 
 
-def save(kind: str, key: str, arrays: dict, header: dict) -> Path:
-    """Write an entry atomically; returns its path."""
-    target = path_for(kind, key)
+def save(kind: str, key: str, arrays: dict, header: dict) -> Path | None:
+    """Write an entry atomically; returns its path, or None (with a CacheWarning) when the
+    cache folder cannot be written."""
     meta = {"key": key, "checksum": _checksum(arrays), "header": header, "format": FORMAT_VERSION}
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=target.stem, suffix=".tmp")
+    try:
+        target = path_for(kind, key)
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=target.stem, suffix=".tmp")
+    except OSError as err:
+        return _unwritable(err)
     try:
         with os.fdopen(fd, "wb") as fh:
             np.savez(fh, __meta__=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8), **arrays)
         os.replace(tmp, target)
+    except OSError as err:
+        Path(tmp).unlink(missing_ok=True)
+        return _unwritable(err)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return target
 
 
+def _unwritable(err: OSError) -> None:
+    where = os.environ.get("VEHICLEMAG_CACHE") or "~/.cache/vehiclemag"
+    warnings.warn(f"cache folder {where} not writable ({err.strerror or err}); the result is not cached "
+                  "(set VEHICLEMAG_CACHE to a writable folder to keep it)", CacheWarning, stacklevel=3)
+    return None
+
+
 def load(kind: str, key: str):
     """``(arrays, header)`` of a valid entry, or ``None`` (missing, corrupt or stale)."""
-    target = path_for(kind, key)
-    if not target.is_file():
+    try:
+        target = path_for(kind, key)
+        if not target.is_file():
+            return None
+    except OSError:  # no cache folder can be made: a miss (save warns)
         return None
     try:
         with np.load(target, allow_pickle=False) as data:

@@ -15,5 +15,9 @@ class GeometryError(InputError):
     """A mesh that cannot be used as declared (not watertight, NaN, degenerate, ...)."""
 
 
+class CacheWarning(UserWarning):
+    """The on-disk cache could not be used (read-only, full, ...): the answer is still returned."""
+
+
 class CacheError(VehiclemagError):
     """A cache entry that is corrupt or stale (callers recompute)."""

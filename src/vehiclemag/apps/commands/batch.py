@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import (add_json_flag, check_output_dir, check_output_file,
+                                                print_json)
 
 
 def register(sub) -> None:
@@ -16,13 +18,13 @@ def register(sub) -> None:
     r.add_argument("spec", metavar="SPEC.toml")
     r.add_argument("--out", metavar="DIR", required=True, help="output folder (results/, failures/, batch.json)")
     ex = r.add_mutually_exclusive_group()
-    ex.add_argument("--workers", metavar="N", type=int, help="local worker processes (default: the CPU count)")
+    ex.add_argument("--workers", metavar="N", type=_args.count, help="local worker processes (default: the CPU count)")
     ex.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler, e.g. tcp://host:8786")
-    ex.add_argument("--dask-local", metavar="N", type=int, help="a local Dask cluster of N workers (testing)")
+    ex.add_argument("--dask-local", metavar="N", type=_args.count, help="a local Dask cluster of N workers (testing)")
     r.add_argument("--resume", action="store_true", help="continue DIR: skip the runs already in its results")
     r.add_argument("--dry-run", action="store_true", help="validate the spec and list the runs; run nothing")
     r.add_argument("--no-progress", action="store_true", help="no progress line on stderr")
-    r.add_argument("--flush-s", metavar="S", type=float, default=10.0,
+    r.add_argument("--flush-s", metavar="S", type=_args.positive, default=10.0,
                    help="write buffered results at least every S seconds (default 10)")
     add_json_flag(r)
     r.set_defaults(func=run)
@@ -43,6 +45,7 @@ def run(args) -> int:
     from vehiclemag.apps.batch.store import completed_ids
 
     s = spec.load(args.spec)  # every entry validated before anything runs
+    check_output_dir(args.out, "--out")
     if args.dry_run:
         configs = runs.expand(s)
         done = completed_ids(args.out) if args.resume and Path(args.out).is_dir() else set()
@@ -72,6 +75,8 @@ def run(args) -> int:
 def report(args) -> int:
     from vehiclemag.apps.batch.report import format_text, summarize
 
+    if not args.no_figure and args.figure:
+        check_output_file(args.figure, "--figure")
     rep = summarize(args.dir, args.metric)
     if not args.no_figure and rep["runs"]:
         from vehiclemag.apps.plotting import batch_figure

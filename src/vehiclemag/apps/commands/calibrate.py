@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from vehiclemag.apps.commands._output import _default, add_json_flag, print_json
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, json_text, print_json
 
 
 def _format_arg(p) -> None:
@@ -42,13 +41,14 @@ def run(args) -> int:
     from vehiclemag.evaluation.evaluate import make_calibrator
     from vehiclemag.io.detect import load_log
 
+    check_output_file(args.out, "--out", inputs=[args.log, args.format])
     log = load_log(args.log, format=args.format)
     data = log.to_calibration_data()
     cal = make_calibrator(args.method)
     res = cal.fit(data).result_
     out = result_dict(args.method, res)
     if args.out:
-        Path(args.out).write_text(json.dumps(out, default=_default, allow_nan=False, indent=2) + "\n")
+        Path(args.out).write_text(json_text(out, indent=2) + "\n")
     if args.json:
         print_json(out)
         return 0

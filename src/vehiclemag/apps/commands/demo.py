@@ -5,7 +5,8 @@ from __future__ import annotations
 import time
 
 from vehiclemag.drive import defaults
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import add_json_flag, check_output_dir, print_json
 
 
 def register(sub) -> None:
@@ -24,12 +25,12 @@ def register(sub) -> None:
     p.add_argument("--scenario", metavar="NAME", default=defaults.DEFAULT_SCENARIO,
                    help=f"default {defaults.DEFAULT_SCENARIO}")
     p.add_argument("--sensor", metavar="NAME", default=defaults.DEFAULT_SENSOR, help=f"default {defaults.DEFAULT_SENSOR}")
-    p.add_argument("--duration", metavar="S", type=float, default=DEMO_DURATION_S,
+    p.add_argument("--duration", metavar="S", type=_args.positive, default=DEMO_DURATION_S,
                    help=f"drive length [s] (default {DEMO_DURATION_S:g})")
-    p.add_argument("--rate", metavar="HZ", type=float, default=defaults.DEFAULT_RATE_HZ,
+    p.add_argument("--rate", metavar="HZ", type=_args.positive, default=defaults.DEFAULT_RATE_HZ,
                    help=f"sensor rate [Hz] (default {defaults.DEFAULT_RATE_HZ:g})")
-    p.add_argument("--seed", metavar="K", type=int, default=1, help="seed (default 1)")
-    p.add_argument("--train-fraction", metavar="F", type=float, default=0.3, help="calibration share (default 0.3)")
+    p.add_argument("--seed", metavar="K", type=_args.seed, default=1, help="seed (default 1)")
+    p.add_argument("--train-fraction", metavar="F", type=_args.fraction, default=0.3, help="calibration share (default 0.3)")
     p.add_argument("--no-traffic", action="store_true", help="leave out the neighbours' fields")
     add_json_flag(p)
     p.set_defaults(func=run)
@@ -38,6 +39,7 @@ def register(sub) -> None:
 def run(args) -> int:
     from vehiclemag.apps.demo import run_demo
 
+    check_output_dir(args.out, "--out")
     t0 = time.perf_counter()
     res = run_demo(args.out, vehicle=args.vehicle, mount=args.mount, scenario=args.scenario, sensor=args.sensor,
                    duration_s=args.duration, rate_hz=args.rate, seed=args.seed, train_fraction=args.train_fraction,

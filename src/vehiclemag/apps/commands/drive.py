@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from vehiclemag.drive import defaults
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
 
 
@@ -16,7 +17,7 @@ def register(sub) -> None:
     src.add_argument("--net", metavar="FILE", help="any SUMO .net.xml")
     p.add_argument("--routes", metavar="FILE", nargs="+", default=[], help="route files for --net")
     p.add_argument("--ego", metavar="ID", help="ego vehicle id in --routes")
-    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=float,
+    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=_args.finite,
                    help="lon/lat [deg] of the origin of a --net without projection")
     p.add_argument("--vehicle", metavar="V", default=defaults.DEFAULT_VEHICLE,
                    help=f"preset or TOML file (default {defaults.DEFAULT_VEHICLE}); 'none' for free space")
@@ -24,10 +25,10 @@ def register(sub) -> None:
                    help=f"mount preset or POINT:ORIENTATION (default {defaults.DEFAULT_MOUNT}; see `vehiclemag mounts`)")
     p.add_argument("--sensor", metavar="NAME", default=defaults.DEFAULT_SENSOR,
                    help=f"sensor preset (default {defaults.DEFAULT_SENSOR}; see `vehiclemag sensors`)")
-    p.add_argument("--duration", metavar="S", type=float, required=True, help="drive length [s]")
-    p.add_argument("--rate", metavar="HZ", type=float, default=defaults.DEFAULT_RATE_HZ,
+    p.add_argument("--duration", metavar="S", type=_args.positive, required=True, help="drive length [s]")
+    p.add_argument("--rate", metavar="HZ", type=_args.positive, default=defaults.DEFAULT_RATE_HZ,
                    help=f"mag/acc/gyro rate [Hz] (default {defaults.DEFAULT_RATE_HZ:g})")
-    p.add_argument("--seed", metavar="K", type=int, required=True, help="seed of SUMO, routing and the sensors")
+    p.add_argument("--seed", metavar="K", type=_args.seed, required=True, help="seed of SUMO, routing and the sensors")
     p.add_argument("--currents", metavar="MODEL", default="default", choices=("default", "steady", "toggling"),
                    help="12 V load process: default (rare steps of a few A), steady, toggling (full feeds on/off)")
     p.add_argument("--no-traffic", action="store_true", help="leave out the neighbours' dipole fields")
@@ -58,6 +59,9 @@ def run(args) -> int:
     suite = resolve_suite(args.sensor)  # check the cheap inputs before driving
     mount = resolve_mount(args.mount)
     vehicle = None if args.vehicle.lower() == "none" else resolve_vehicle(args.vehicle)
+    inputs = [sc.net_file, *sc.route_files, args.traffic_vehicle, vehicle and vehicle.source]
+    check_output_file(args.out, "--out", inputs=inputs)  # before the drive, not after it
+    check_output_file(args.csv, "--csv", inputs=inputs + [args.out])
     if vehicle is not None:
         vehicle.mount(mount.point)
     options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND)

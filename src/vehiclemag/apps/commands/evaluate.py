@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from vehiclemag.apps.commands import _args
 from vehiclemag.apps.commands._output import add_json_flag, print_json
 from vehiclemag.apps.commands.calibrate import _format_arg
 from vehiclemag.errors import InputError
@@ -12,7 +13,7 @@ def register(sub) -> None:
     p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
     _format_arg(p)
     p.add_argument("--methods", metavar="all|a,b", default="all", help="methods to run (default all)")
-    p.add_argument("--train-fraction", metavar="F", type=float, default=0.3,
+    p.add_argument("--train-fraction", metavar="F", type=_args.fraction, default=0.3,
                    help="share of the log (by time) to calibrate on; scored on the rest (default 0.3)")
     p.add_argument("--tilt", choices=("auto", "imu", "accelerometer", "truth", "none"), default="auto",
                    help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import add_json_flag, check_output_dir, print_json
 
 
 def register(sub) -> None:
@@ -16,7 +17,7 @@ def register(sub) -> None:
     r = esub.add_parser("run", help="run one configuration")
     r.add_argument("config", metavar="CONFIG.toml")
     r.add_argument("--out", metavar="DIR", help="output directory (default results/NAME)")
-    r.add_argument("--workers", metavar="N", type=int, default=1, help="worker processes (default 1)")
+    r.add_argument("--workers", metavar="N", type=_args.count, default=1, help="worker processes (default 1)")
     r.add_argument("--quiet", action="store_true", help="no progress display")
     add_json_flag(r)
     r.set_defaults(func=run)
@@ -42,7 +43,7 @@ def run(args) -> int:
     from vehiclemag.apps.experiments.runner import run_experiment
 
     cfg = load_config(args.config)
-    out = Path(args.out) if args.out else Path("results") / cfg.name
+    out = check_output_dir(Path(args.out) if args.out else Path("results") / cfg.name, "--out")
     res = run_experiment(cfg, out, workers=args.workers, quiet=args.quiet or args.json)
     if args.json:
         print_json({"experiment": cfg.name, "out": str(out), "seconds": res.seconds,

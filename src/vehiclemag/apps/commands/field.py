@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from vehiclemag.apps.commands import _args
 from vehiclemag.apps.commands._output import add_json_flag, print_json
 from vehiclemag.sensing.earth_field import DEFAULT_SITE, default_earth_field
 from vehiclemag.field.discretize import Discretization
@@ -32,8 +33,8 @@ def register(sub) -> None:
     p.add_argument("--vehicle", default=DEFAULT_VEHICLE, help="preset name or vehicle TOML path")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--mount", help=f"named mount point (default {DEFAULT_MOUNT})")
-    where.add_argument("--point", nargs=3, type=float, metavar=("X", "Y", "Z"), help="point [m], body frame")
-    p.add_argument("--heading-deg", type=float, default=0.0, help="vehicle true heading [deg] (default 0)")
+    where.add_argument("--point", nargs=3, type=_args.finite, metavar=("X", "Y", "Z"), help="point [m], body frame")
+    p.add_argument("--heading-deg", type=_args.finite, default=0.0, help="vehicle true heading [deg] (default 0)")
     add_json_flag(p)
     p.set_defaults(func=run)
 

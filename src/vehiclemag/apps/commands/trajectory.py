@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from vehiclemag.drive import scenarios
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
 
 
@@ -16,12 +17,12 @@ def register(subparsers) -> None:
     p.add_argument("--routes", metavar="FILE", nargs="+", default=[],
                    help="route files for --net (default: random trips for the ego)")
     p.add_argument("--ego", metavar="ID", help="ego vehicle id in --routes (default: add an ego with a random route)")
-    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=float,
+    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=_args.finite,
                    help="lon/lat [deg] of the origin of a --net without projection")
-    p.add_argument("--duration", metavar="S", type=float, required=True, help="drive length [s]")
-    p.add_argument("--rate", metavar="HZ", type=float, default=100.0, help="sample rate [Hz] (default 100)")
-    p.add_argument("--seed", metavar="K", type=int, required=True, help="seed of SUMO and of random routing")
-    p.add_argument("--step-length", metavar="S", type=float, default=0.1, help="SUMO step [s] (default 0.1)")
+    p.add_argument("--duration", metavar="S", type=_args.positive, required=True, help="drive length [s]")
+    p.add_argument("--rate", metavar="HZ", type=_args.positive, default=100.0, help="sample rate [Hz] (default 100)")
+    p.add_argument("--seed", metavar="K", type=_args.seed, required=True, help="seed of SUMO and of random routing")
+    p.add_argument("--step-length", metavar="S", type=_args.positive, default=0.1, help="SUMO step [s] (default 0.1)")
     p.add_argument("--extend", action="store_true",
                    help="when the route ends before --duration, keep driving to seeded random destinations")
     p.add_argument("--out", metavar="FILE.parquet", required=True)
@@ -40,6 +41,7 @@ def run(args) -> int:
         sc = scenarios.get(args.scenario)
     else:
         sc = scenarios.from_files(args.net, args.routes, ego_id=args.ego, anchor=args.anchor)
+    check_output_file(args.out, "--out", inputs=[sc.net_file, *sc.route_files])
     random_ego = sc.ego_id is None
     options = sumo.SumoOptions(
         step_length_s=args.step_length,

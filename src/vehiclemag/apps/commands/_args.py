@@ -1,0 +1,63 @@
+"""Argument types of the CLI: a bad value is an argparse error naming the option and what was
+expected (exit 2, no traceback), before any work starts."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+#: Seeds are passed to SUMO (a C int) as well as to numpy: [0, 2^31).
+SEED_MAX = 2**31
+
+
+def _float(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+
+
+def finite(text: str) -> float:
+    """A finite number."""
+    v = _float(text)
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a finite number")
+    return v
+
+
+def positive(text: str) -> float:
+    """A finite number > 0."""
+    v = _float(text)
+    if not (math.isfinite(v) and v > 0):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a finite number > 0")
+    return v
+
+
+def fraction(text: str) -> float:
+    """A number in (0, 1)."""
+    v = _float(text)
+    if not 0 < v < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a fraction in (0, 1)")
+    return v
+
+
+def seed(text: str) -> int:
+    """An integer seed in [0, 2^31)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer seed") from None
+    if not 0 <= v < SEED_MAX:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer seed in [0, 2^31 - 1 = {SEED_MAX - 1}]")
+    return v
+
+
+def count(text: str) -> int:
+    """An integer >= 1."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer >= 1") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer >= 1")
+    return v
