@@ -33,19 +33,32 @@ from vehiclemag.errors import InputError
 _GEOD = pyproj.Geod(ellps="WGS84")
 
 
+def open_xml(path):
+    """A binary file object of a SUMO XML file, plain or gzipped (SUMO reads both; ``*.net.xml.gz``
+    is how many networks are distributed): gzip is told by its magic bytes, not the name."""
+    import gzip
+
+    with open(path, "rb") as fh:
+        magic = fh.read(2)
+    return gzip.open(path, "rb") if magic == b"\x1f\x8b" else open(path, "rb")
+
+
 def read_location(net_file) -> dict:
     """The attributes of the ``<location>`` element of a SUMO network file."""
     net = Path(net_file)
     if not net.is_file():
         raise InputError(f"network file {net}: not found (expected a SUMO .net.xml)")
     try:
-        for _event, elem in ET.iterparse(net, events=("start",)):
-            if elem.tag == "location":
-                return dict(elem.attrib)
-            if elem.tag in ("edge", "junction"):
-                break
+        with open_xml(net) as fh:
+            for _event, elem in ET.iterparse(fh, events=("start",)):
+                if elem.tag == "location":
+                    return dict(elem.attrib)
+                if elem.tag in ("edge", "junction"):
+                    break
     except ET.ParseError as err:
         raise InputError(f"network file {net}: malformed XML ({err})") from None
+    except (OSError, EOFError) as err:  # a gzip stream cut short or corrupt
+        raise InputError(f"network file {net}: cannot read it as (gzipped) XML ({err})") from None
     raise InputError(f"network file {net}: no <location> element before the first edge (not a SUMO network?)")
 
 

@@ -27,6 +27,13 @@ Failure modes, never silent:
   the distance driven allows is split the same way (reason ``"position_jump"``);
 * the route ending before the requested duration: ``end_reason="route_end"``
   (unless ``on_route_end="extend"``, which keeps driving to seeded random targets).
+  Any drive shorter than asked is also a :class:`DriveShortWarning` (the CLI prints it on stderr).
+
+Random egos and their extensions only aim at edges the ego can reach and leave again: the
+strongly connected component of the lane graph (for the ego's vehicle class) it is in, the
+largest one for a random start. On a real city network (an OpenStreetMap import) most of
+the edges are dead ends, one-way fragments or islands; a target drawn from all edges is
+mostly unreachable and the drive ends early.
 """
 
 from __future__ import annotations
@@ -35,6 +42,8 @@ import contextlib
 import enum
 import os
 import sys
+import tempfile
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.etree import ElementTree as ET
@@ -49,6 +58,10 @@ from vehiclemag.drive.scenarios import Scenario
 #: is the ground point below the front-axle centre.
 FRONT_OVERHANG_M = 0.9
 _INVALID = -1.0e9  # SUMO's INVALID_DOUBLE_VALUE is -1073741824
+
+
+class DriveShortWarning(UserWarning):
+    """The drive ended before the duration asked for (route end, teleport, vanished)."""
 
 
 class EgoNotDeparted(InputError):
@@ -87,6 +100,7 @@ class SumoOptions:
     on_route_end: RouteEnd = RouteEnd.STOP
     on_teleport: OnTeleport = OnTeleport.SPLIT
     extra_args: tuple[str, ...] = ()
+    vehicle_class: str = "passenger"  # SUMO vClass of the ego (a random one or an extension)
 
     def __post_init__(self):
         if not 0.01 <= self.step_length_s <= 1.0:
@@ -146,10 +160,15 @@ class RawDrive:
 
 def _parse_route_file(path: Path) -> dict:
     """{vehicle/trip/flow id: depart string} of a route file; checks the XML is well formed."""
+    from vehiclemag.drive.georef import open_xml
+
     try:
-        root = ET.parse(path).getroot()
+        with open_xml(path) as fh:
+            root = ET.parse(fh).getroot()
     except ET.ParseError as err:
         raise InputError(f"route file {path}: malformed XML ({err})") from None
+    except (OSError, EOFError) as err:
+        raise InputError(f"route file {path}: cannot read it as (gzipped) XML ({err})") from None
     if root.tag != "routes":
         raise InputError(f"route file {path}: root element <{root.tag}>, expected <routes>")
     return {el.get("id"): el.get("depart", "0") for el in root if el.tag in ("vehicle", "trip", "flow")}
@@ -222,12 +241,13 @@ class SumoSession:
         if self.scenario.route_files:
             cmd += ["-r", ",".join(str(f) for f in self.scenario.route_files)]
         cmd += list(o.extra_args)
-        try:
-            with _quiet_stderr():
-                libsumo.start(cmd)
-        except (libsumo.TraCIException, libsumo.FatalTraCIError) as err:
-            raise InputError(f"SUMO could not load network {self.scenario.net_file} with routes "
-                             f"{[str(f) for f in self.scenario.route_files]}: {err}") from None
+        with tempfile.TemporaryDirectory(prefix="vehiclemag-sumo-") as tmp:
+            log = Path(tmp) / "errors.txt"
+            try:
+                with _quiet_stderr():
+                    libsumo.start(cmd + ["--error-log", str(log)])
+            except (libsumo.TraCIException, libsumo.FatalTraCIError) as err:
+                raise InputError(self._load_failure(err, log)) from None
         self._libsumo = libsumo
         SumoSession._active = True
         try:
@@ -247,30 +267,86 @@ class SumoSession:
                 SumoSession._active = False
         return False
 
+    def _load_failure(self, err, log: Path) -> str:
+        """What SUMO said (its error log), and for a network that is not whole XML, where it breaks."""
+        sc = self.scenario
+        said = log.read_text(errors="replace").strip() if log.is_file() else ""
+        said = " ".join(line.strip() for line in said.splitlines() if line.strip())[-400:]
+        for f, what in [(sc.net_file, "network file"), *((r, "route file") for r in sc.route_files)]:
+            broken = _xml_error(f)
+            if broken:
+                return f"{what} {f}: {broken}: the file is truncated or corrupt" + (f"; SUMO: {said}" if said else "")
+        said = said or str(err)
+        return (f"SUMO could not load network {sc.net_file} with routes "
+                f"{[str(f) for f in sc.route_files]}: {said}")
+
     # ------------------------------------------------------------------ ego routing
+    def _allows(self, lane: str) -> bool:
+        allowed = self._libsumo.lane.getAllowed(lane)
+        return not allowed or self.options.vehicle_class in allowed
+
     def _candidate_edges(self):
+        """Edges open to the ego's class, and their strongly connected component labels."""
         ls = self._libsumo
         if not hasattr(self, "_edges"):
-            edges = []
+            vclass = self.options.vehicle_class
+            edges, seen = [], set()
             for e in ls.edge.getIDList():
                 if e.startswith(":"):
                     continue
                 allowed = ls.lane.getAllowed(f"{e}_0")
-                if not allowed or "passenger" in allowed:
+                seen.update(allowed)
+                if not allowed or vclass in allowed:
                     edges.append(e)
             if not edges:
-                raise InputError(f"network file {self.scenario.net_file}: no edge open to passenger cars")
+                classes = ", ".join(sorted(seen)) or "none"
+                raise InputError(f"network file {self.scenario.net_file}: no edge open to vehicle class "
+                                 f"{vclass!r}; its lanes allow: {classes} (choose one with --vclass)")
             self._edges = sorted(edges)
+            self._component = self._components(self._edges)
         return self._edges
+
+    def _components(self, edges) -> dict:
+        """{edge: label of its strongly connected component} of the lane-link graph."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+
+        ls = self._libsumo
+        index = {e: k for k, e in enumerate(edges)}
+        rows, cols = [], []
+        for k, e in enumerate(edges):
+            for i in range(ls.edge.getLaneNumber(e)):
+                lane = f"{e}_{i}"
+                if not self._allows(lane):
+                    continue
+                for link in ls.lane.getLinks(lane):
+                    to = link[0].rsplit("_", 1)[0]
+                    if to in index and self._allows(link[0]):
+                        rows.append(k)
+                        cols.append(index[to])
+        graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(edges), len(edges)))
+        _n, labels = connected_components(graph, directed=True, connection="strong")
+        return dict(zip(edges, labels.tolist()))
+
+    def _targets_from(self, edge: str) -> list[str]:
+        """Edges the ego can reach from ``edge`` and leave again: its component (the largest one
+        if ``edge`` is a dead end or unknown)."""
+        edges = self._candidate_edges()
+        label = self._component.get(edge)
+        same = [e for e in edges if self._component[e] == label] if label is not None else []
+        if len(same) >= 2:
+            return same
+        counts = np.bincount(list(self._component.values()))
+        return [e for e in edges if self._component[e] == int(counts.argmax())]
 
     def _random_route_from(self, start: str, tries: int = 200):
         ls = self._libsumo
-        edges = self._candidate_edges()
+        edges = self._targets_from(start)
         for _ in range(tries):
             target = edges[int(self._rng.integers(len(edges)))]
             if target == start:
                 continue
-            route = ls.simulation.findRoute(start, target, vType="DEFAULT_VEHTYPE")
+            route = ls.simulation.findRoute(start, target, vType="ego_car")
             if len(route.edges) >= 2 and not self._has_u_turn(route.edges):
                 return list(route.edges)
         return None
@@ -278,7 +354,8 @@ class SumoSession:
     def _extend_route(self, ego: str, route_len: int, tries: int = 30) -> int:
         """Give the ego a new seeded random destination from where it is; returns the new route length."""
         ls = self._libsumo
-        edges = self._candidate_edges()
+        route = ls.vehicle.getRoute(ego)
+        edges = self._targets_from(route[min(ls.vehicle.getRouteIndex(ego), len(route) - 1)])
         for _ in range(tries):
             target = edges[int(self._rng.integers(len(edges)))]
             try:
@@ -297,17 +374,19 @@ class SumoSession:
         return route_has_u_turn([self._libsumo.lane.getShape(f"{e}_0") for e in edges])
 
     def _add_random_ego(self):
+        from vehiclemag.drive.demand import EGO_LENGTH_M
+
         ls = self._libsumo
-        edges = self._candidate_edges()
+        ls.vehicletype.copy("DEFAULT_VEHTYPE", "ego_car")
+        ls.vehicletype.setLength("ego_car", EGO_LENGTH_M)
+        ls.vehicletype.setVehicleClass("ego_car", self.options.vehicle_class)
+        self._candidate_edges()
+        edges = self._targets_from("")  # a start in the largest component
         for _ in range(200):
             start = edges[int(self._rng.integers(len(edges)))]
             route = self._random_route_from(start, tries=20)
             if route:
                 ls.route.add("ego_route", route)
-                from vehiclemag.drive.demand import EGO_LENGTH_M
-
-                ls.vehicletype.copy("DEFAULT_VEHTYPE", "ego_car")
-                ls.vehicletype.setLength("ego_car", EGO_LENGTH_M)
                 ls.vehicle.add(self.ego_id, "ego_route", typeID="ego_car", depart="0", departSpeed="0")
                 self._depart_s = 0.0
                 return
@@ -423,6 +502,10 @@ class SumoSession:
         if not rows["t"]:
             raise EgoNotDeparted(f"ego vehicle {ego!r} departed but produced no sample "
                                  f"(end reason: {end_reason}) on network {self.scenario.net_file}")
+        driven = rows["t"][-1] - t_first
+        if end_reason != "duration" and driven < duration_s - 2 * dt:
+            warnings.warn(f"the drive on {self.scenario.net_file} ended after {driven:.0f} s of the "
+                          f"{duration_s:.0f} s asked for (end: {end_reason})", DriveShortWarning, stacklevel=2)
         f = lambda k: np.asarray(rows[k], dtype=float)  # noqa: E731
         return RawDrive(
             t_s=f("t"), x_m=f("x"), y_m=f("y"), z_m=f("z"), angle_grid_rad=np.radians(f("a")),
@@ -436,6 +519,21 @@ class SumoSession:
             breaks=tuple(breaks), end_reason=end_reason, depart_s=self._depart_s, ego_id=ego,
             seed=self.seed, options=o,
         )
+
+
+def _xml_error(path) -> str:
+    """'' if ``path`` is whole XML (plain or gzipped), else where and how it breaks."""
+    from vehiclemag.drive.georef import open_xml
+
+    try:
+        with open_xml(path) as fh:
+            for _ in ET.iterparse(fh):
+                pass
+    except ET.ParseError as err:
+        return f"malformed XML ({err})"
+    except (OSError, EOFError) as err:
+        return f"unreadable ({err})"
+    return ""
 
 
 class _quiet_stderr:

@@ -2,6 +2,9 @@
 
 1. Expand the spec into runs (:func:`vehiclemag.apps.batch.runs.expand`); with ``resume``
    skip the run ids already in ``DIR/results`` (runs that only failed are tried again).
+   One batch at a time writes a folder (:func:`~vehiclemag.apps.batch.store.folder_lock`), and
+   ``resume`` takes only the spec the folder was started with (:func:`check_resume`: what
+   differs is named), so one folder never mixes two plans.
 2. Solve each vehicle once into the on-disk cache, one task per vehicle on the same
    executor (so that workers, local or on a cluster with a shared cache folder, read the
    solution instead of each solving it).
@@ -103,13 +106,85 @@ def _check_out_dir(out: Path, resume: bool):
                          "or give a new folder")
 
 
+def plan(spec: BatchSpec, configs) -> dict:
+    """What a folder's runs were planned from: the factor levels (as written), the files' content
+    hashes and the evaluation; kept in ``batch.json`` to refuse a ``--resume`` of another spec."""
+    import json
+
+    factors = {f: [] for f in runs_mod.FACTORS}
+    vehicles, routes = {}, {}
+    for c in configs:
+        cols = c.config_columns()
+        for f in runs_mod.FACTORS:
+            if cols[f] not in factors[f]:
+                factors[f].append(cols[f])
+        vehicles[c.run.vehicle.label] = c.run.vehicle.content_hash[:16]
+        routes[c.run.route.label] = c.run.route.content_hash[:16]
+    ev = spec.evaluation
+    p = {"factors": factors, "vehicles": vehicles, "routes": routes, "methods": list(ev.methods),
+         "metrics": list(ev.metrics), "train_fraction": ev.train_fraction}
+    return json.loads(json.dumps(p))  # as read back from batch.json
+
+
+def _short(values, n: int = 4) -> str:
+    s = ", ".join(map(repr, values[:n]))
+    return s + (f" and {len(values) - n} more" if len(values) > n else "")
+
+
+def _differences(old: dict, new: dict) -> list[str]:
+    diffs = []
+    for key in ("methods", "metrics", "train_fraction"):
+        if key in old and old[key] != new[key]:
+            diffs.append(f"evaluation.{key} {old[key]!r} -> {new[key]!r}")
+    for f, levels in new["factors"].items():
+        was = old.get("factors", {}).get(f)
+        if was is None or was == levels:
+            continue
+        added = [v for v in levels if v not in was]
+        removed = [v for v in was if v not in levels]
+        parts = ([f"adds {_short(added)}"] if added else []) + ([f"drops {_short(removed)}"] if removed else [])
+        diffs.append(f"{f} " + ("; ".join(parts) if parts else "levels reordered"))
+    for kind in ("vehicles", "routes"):
+        for label, h in new[kind].items():
+            was = old.get(kind, {}).get(label)
+            if was is not None and was != h:
+                diffs.append(f"{kind[:-1]} {label!r}: its files changed (content hash {was} -> {h})")
+    return diffs
+
+
+def check_resume(spec: BatchSpec, out_dir, configs) -> None:
+    """Refuse to resume ``out_dir`` with a spec other than the one it was started with."""
+    old = store_mod.read_manifest(out_dir)
+    if not old or "run_ids" not in old:
+        return  # a folder killed before its manifest: nothing to compare with
+    new_ids = {c.run_id for c in configs}
+    old_ids = set(old["run_ids"])
+    new_plan = plan(spec, configs)
+    diffs = _differences(old.get("plan") or {"methods": old.get("methods"), "metrics": old.get("metrics")},
+                         new_plan)
+    if new_ids != old_ids and not diffs:
+        diffs = [f"{len(new_ids - old_ids)} of its runs are not in the folder's plan, "
+                 f"{len(old_ids - new_ids)} of the folder's are not in this spec"]
+    if diffs:
+        raise InputError(f"--resume {out_dir}: this spec is not the one the folder was started with: "
+                         + "; ".join(diffs) + ". Resume with the folder's own spec (DIR/spec.toml), "
+                         "or give a new --out")
+
+
 def run_batch(spec: BatchSpec, out_dir, executor: Executor, *, resume: bool = False, progress: bool = True,
               flush_rows: int = 64, flush_s: float = 10.0) -> BatchSummary:
     """Execute every run of ``spec`` not yet in ``out_dir`` and store the outcomes there."""
-    out = Path(out_dir)
+    with store_mod.folder_lock(out_dir):
+        return _run_batch(spec, Path(out_dir), executor, resume=resume, progress=progress,
+                          flush_rows=flush_rows, flush_s=flush_s)
+
+
+def _run_batch(spec, out, executor, *, resume, progress, flush_rows, flush_s) -> BatchSummary:
     _check_out_dir(out, resume)
     t0 = time.monotonic()
     configs = runs_mod.expand(spec)
+    if resume:
+        check_resume(spec, out, configs)
     done_ids = store_mod.completed_ids(out) if resume else set()
     todo = [c for c in configs if c.run_id not in done_ids]
     ev = spec.evaluation
@@ -120,7 +195,7 @@ def run_batch(spec: BatchSpec, out_dir, executor: Executor, *, resume: bool = Fa
         if not (out / "spec.toml").exists() or Path(spec.source).resolve() != (out / "spec.toml").resolve():
             shutil.copyfile(spec.source, out / "spec.toml")
     manifest = {"name": spec.name, "spec_hash": spec.text_hash, "runs": len(configs),
-                "run_ids": [c.run_id for c in configs], "columns": columns,
+                "run_ids": [c.run_id for c in configs], "columns": columns, "plan": plan(spec, configs),
                 "factors": list(runs_mod.FACTORS), "methods": list(ev.methods), "metrics": list(ev.metrics),
                 "vehiclemag_version": __version__, "executor": executor.describe(),
                 "started_at": time.time(), "finished_at": None}

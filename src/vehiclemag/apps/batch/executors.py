@@ -12,6 +12,7 @@ the executors report as :class:`WorkerLost` results for the items it took down.
   simulation at a time and is replaced after a number of runs. A broken pool (a worker
   killed by the OS) is rebuilt, and the items that were in flight are retried one at a time;
   one that kills its worker while running alone is given up as :class:`WorkerLost`.
+  A worker whose batch was killed exits within a second (it watches its parent).
 * :class:`DaskExecutor` — ``dask.distributed``: a scheduler address (a cluster) or a
   local cluster of N single-threaded worker processes. This module is the only place
   dask is imported, lazily; it is the optional extra ``vehiclemag[dask]``.
@@ -22,6 +23,8 @@ from __future__ import annotations
 import abc
 import multiprocessing
 import os
+import threading
+import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
@@ -65,10 +68,25 @@ class Executor(abc.ABC):
 SINGLE_THREAD_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
+#: How often a worker checks that the batch that started it is still there [s].
+PARENT_POLL_S = 1.0
+
+
+def _exit_when_orphaned(parent_pid: int, poll_s: float) -> None:
+    # A killed batch (SIGKILL, OOM killer) cannot stop its pool; its workers are re-parented
+    # (getppid changes) and would compute runs nobody stores. Portable, unlike PR_SET_PDEATHSIG.
+    while True:
+        time.sleep(poll_s)
+        if os.getppid() != parent_pid:
+            os._exit(1)
+
+
 def _worker_init():
     # runs in the fresh (spawned) worker before any task, i.e. before numpy is imported there
     for k, v in SINGLE_THREAD_ENV.items():
         os.environ.setdefault(k, v)
+    threading.Thread(target=_exit_when_orphaned, args=(os.getppid(), PARENT_POLL_S), daemon=True,
+                     name="vehiclemag-orphan-watch").start()
 
 
 class LocalExecutor(Executor):

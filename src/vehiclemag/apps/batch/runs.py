@@ -57,7 +57,7 @@ class RunConfig:
 
 def identity(run: RunSpec, methods, train_fraction: float) -> dict:
     return {
-        "vehicle": {"source": run.vehicle.source, "content_hash": run.vehicle.content_hash},
+        "vehicle": run.vehicle.identity(),
         "mount": run.mount, "route": run.route.as_dict(), "sensor": run.sensor, "seed": run.seed,
         "duration_s": run.duration_s, "rate_hz": run.rate_hz, "traffic": run.traffic,
         "methods": list(methods), "train_fraction": train_fraction,

@@ -66,6 +66,12 @@ class VehicleRef:
     label: str          # as written in the spec (the result column)
     source: str         # preset name or absolute path to the TOML
     content_hash: str
+    preset: bool = True
+
+    def identity(self) -> dict:
+        """What a run id knows of the vehicle: a preset by name, a file by its content only, so
+        the same files in another folder (or on another machine) give the same ids."""
+        return {"source": self.source if self.preset else "file", "content_hash": self.content_hash}
 
 
 @dataclass(frozen=True)
@@ -82,7 +88,10 @@ class RouteRef:
     content_hash: str = ""
 
     def as_dict(self) -> dict:
-        return {"label": self.label, "scenario": self.scenario, "net": self.net, "routes": list(self.routes),
+        """What a run id knows of the route: files by name and content, not by where they are."""
+        return {"label": self.label, "scenario": self.scenario,
+                "net": None if self.net is None else Path(self.net).name,
+                "routes": [Path(r).name for r in self.routes],
                 "ego": self.ego, "anchor": None if self.anchor is None else list(self.anchor),
                 "anchor_alt_m": self.anchor_alt_m, "content_hash": self.content_hash}
 
@@ -183,8 +192,8 @@ class _Resolver:
             v = load_vehicle(path)
         except InputError as err:
             raise self.w.error(entry, str(err)) from None
-        source = value if path.parent == meshes_dir() else str(path.resolve())
-        ref = VehicleRef(value, source, v.content_hash)
+        preset = path.parent == meshes_dir()
+        ref = VehicleRef(value, value if preset else str(path.resolve()), v.content_hash, preset)
         self._vehicles[value] = (ref, v)
         return ref
 

@@ -3,7 +3,8 @@
 Layout of the output folder ``DIR``::
 
     DIR/spec.toml               the spec as given (the latest run of the folder)
-    DIR/batch.json              name, spec hash, run count, columns, started/finished times
+    DIR/batch.json              name, spec hash, run count, columns, plan, started/finished times
+    DIR/.lock                   held (flock) by the one batch writing the folder: pid, host, start
     DIR/results/part-*.parquet  one row per completed run: configuration columns + metrics
     DIR/failures/part-*.parquet one row per failed attempt: configuration, error, traceback
 
@@ -13,17 +14,22 @@ half-written one; readers ignore the temporary files. Rows are buffered and flus
 one part every ``flush_rows`` rows or ``flush_s`` seconds (and at the end), so a kill
 loses at most the last few seconds of runs, which ``--resume`` computes again.
 :func:`completed_ids` is what ``--resume`` skips; :func:`read_results` drops duplicate
-run ids (keeps the first), which only two batches writing one folder at once could make.
+run ids (keeps the first), which a batch killed between writing a part and ending could make.
+:func:`folder_lock` keeps a second batch out of a folder while one runs there.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import socket
 import tempfile
 import time
 import uuid
 from pathlib import Path
+
+from vehiclemag.errors import InputError
 
 RESULTS = "results"
 FAILURES = "failures"
@@ -131,6 +137,37 @@ def read_results(out_dir):
 def read_failures(out_dir):
     """All failure records (every attempt) as a ``pyarrow.Table``, or None."""
     return _read(Path(out_dir) / FAILURES)
+
+
+LOCK = ".lock"
+
+
+@contextlib.contextmanager
+def folder_lock(out_dir):
+    """Hold ``DIR/.lock`` (an exclusive ``flock``) for the duration; InputError naming the
+    batch that holds it when another process does. The OS drops the lock when its holder
+    dies, however it dies, so a killed batch never leaves the folder locked."""
+    import fcntl
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    fh = open(out / LOCK, "a+")
+    try:
+        try:
+            fcntl.flock(fh.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.seek(0)
+            holder = fh.read().strip() or "another process"
+            raise InputError(f"--out {out}: another batch is writing this folder ({holder}); wait for it "
+                             "to end, or give another folder") from None
+        fh.seek(0)
+        fh.truncate()
+        fh.write(f"pid {os.getpid()} on {socket.gethostname()}, since "
+                 f"{time.strftime('%Y-%m-%d %H:%M:%S', time.localtime())}\n")
+        fh.flush()
+        yield
+    finally:
+        fh.close()  # releases the lock
 
 
 def write_manifest(out_dir, manifest: dict) -> None:

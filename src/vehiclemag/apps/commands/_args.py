@@ -33,6 +33,14 @@ def positive(text: str) -> float:
     return v
 
 
+def non_negative(text: str) -> float:
+    """A finite number >= 0."""
+    v = _float(text)
+    if not (math.isfinite(v) and v >= 0):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a finite number >= 0")
+    return v
+
+
 def fraction(text: str) -> float:
     """A number in (0, 1)."""
     v = _float(text)
@@ -41,23 +49,21 @@ def fraction(text: str) -> float:
     return v
 
 
-def seed(text: str) -> int:
-    """An integer seed in [0, 2^31)."""
+def _integer(text: str, lo: int, hi: int | None, expected: str) -> int:
     try:
         v = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer seed") from None
-    if not 0 <= v < SEED_MAX:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer seed in [0, 2^31 - 1 = {SEED_MAX - 1}]")
+        raise argparse.ArgumentTypeError(f"{text!r}: expected {expected}") from None
+    if v < lo or (hi is not None and v >= hi):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected {expected}")
     return v
+
+
+def seed(text: str) -> int:
+    """An integer seed in [0, 2^31)."""
+    return _integer(text, 0, SEED_MAX, f"an integer seed in [0, 2^31 - 1 = {SEED_MAX - 1}]")
 
 
 def count(text: str) -> int:
     """An integer >= 1."""
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer >= 1") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected an integer >= 1")
-    return v
+    return _integer(text, 1, None, "an integer >= 1")

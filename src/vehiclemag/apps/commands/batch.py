@@ -24,7 +24,7 @@ def register(sub) -> None:
     r.add_argument("--resume", action="store_true", help="continue DIR: skip the runs already in its results")
     r.add_argument("--dry-run", action="store_true", help="validate the spec and list the runs; run nothing")
     r.add_argument("--no-progress", action="store_true", help="no progress line on stderr")
-    r.add_argument("--flush-s", metavar="S", type=_args.positive, default=10.0,
+    r.add_argument("--flush-s", metavar="S", type=_args.non_negative, default=10.0,
                    help="write buffered results at least every S seconds (default 10)")
     add_json_flag(r)
     r.set_defaults(func=run)
@@ -40,7 +40,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from vehiclemag.apps.batch import runs, spec
-    from vehiclemag.apps.batch.driver import run_batch
+    from vehiclemag.apps.batch.driver import check_resume, run_batch
     from vehiclemag.apps.batch.executors import make_executor
     from vehiclemag.apps.batch.store import completed_ids
 
@@ -48,7 +48,10 @@ def run(args) -> int:
     check_output_dir(args.out, "--out")
     if args.dry_run:
         configs = runs.expand(s)
-        done = completed_ids(args.out) if args.resume and Path(args.out).is_dir() else set()
+        resuming = args.resume and Path(args.out).is_dir()
+        if resuming:
+            check_resume(s, args.out, configs)
+        done = completed_ids(args.out) if resuming else set()
         listing = [dict(c.config_columns(), done=c.run_id in done) for c in configs]
         if args.json:
             print_json({"runs": len(configs), "done": len(done & {c.run_id for c in configs}), "list": listing})

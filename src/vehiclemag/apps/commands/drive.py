@@ -34,6 +34,9 @@ def register(sub) -> None:
     p.add_argument("--no-traffic", action="store_true", help="leave out the neighbours' dipole fields")
     p.add_argument("--traffic-vehicle", metavar="V",
                    help="vehicle model for the neighbours' moments (default: the ego's vehicle)")
+    p.add_argument("--vclass", metavar="CLASS", default="passenger",
+                   help="SUMO vehicle class of the ego (default passenger), for nets whose roads allow only "
+                        "some classes")
     p.add_argument("--out", metavar="LOG.parquet", required=True)
     p.add_argument("--csv", metavar="LOG.csv", help="also export the log as CSV (+ .json metadata)")
     add_json_flag(p)
@@ -64,7 +67,7 @@ def run(args) -> int:
     check_output_file(args.csv, "--csv", inputs=inputs + [args.out])
     if vehicle is not None:
         vehicle.mount(mount.point)
-    options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND)
+    options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND, vehicle_class=args.vclass)
     traj = drive_trajectory(sc, duration_s=args.duration, rate_hz=args.rate, seed=args.seed, options=options)
     response, traffic = None, None
     if vehicle is not None:

@@ -25,6 +25,9 @@ def register(subparsers) -> None:
     p.add_argument("--step-length", metavar="S", type=_args.positive, default=0.1, help="SUMO step [s] (default 0.1)")
     p.add_argument("--extend", action="store_true",
                    help="when the route ends before --duration, keep driving to seeded random destinations")
+    p.add_argument("--vclass", metavar="CLASS", default="passenger",
+                   help="SUMO vehicle class of the ego (default passenger), for nets whose roads allow only "
+                        "some classes")
     p.add_argument("--out", metavar="FILE.parquet", required=True)
     add_json_flag(p)
     p.set_defaults(func=run)
@@ -46,6 +49,7 @@ def run(args) -> int:
     options = sumo.SumoOptions(
         step_length_s=args.step_length,
         on_route_end=sumo.RouteEnd.EXTEND if (args.extend or random_ego) else sumo.RouteEnd.STOP,
+        vehicle_class=args.vclass,
     )
     traj = drive_trajectory(sc, duration_s=args.duration, rate_hz=args.rate, seed=args.seed, options=options)
     path = save_parquet(traj, args.out)
