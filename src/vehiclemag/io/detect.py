@@ -50,19 +50,6 @@ def _known() -> str:
     return ", ".join(KNOWN_FORMATS) + f"; {_MAPPING_HINT}"
 
 
-def _is_vehiclemag_parquet(path: Path) -> bool:
-    with open(path, "rb") as fh:
-        if fh.read(4) != b"PAR1":
-            return False
-    import pyarrow.parquet as pq
-
-    try:
-        meta = pq.read_schema(path).metadata or {}
-    except Exception:  # noqa: BLE001 - a damaged file is not ours to detect
-        return False
-    return b"vehiclemag" in meta
-
-
 def _first_line(path: Path) -> str | None:
     try:
         with open(path, encoding="utf-8-sig") as fh:
@@ -81,12 +68,18 @@ def detect_format(path) -> str:
         raise InputError(f"log {p}: not found")
     seen = []
     if p.is_file():
-        if _is_vehiclemag_parquet(p):
+        if p.stat().st_size == 0:
+            raise InputError(f"log {p}: an empty file (0 bytes); expected a sensor log. Known formats: {_known()}")
+        from vehiclemag.sensing.parquet_file import sniff
+
+        kind, why = sniff(p)
+        if kind == "damaged":
+            raise InputError(f"log {p}: {why}; expected a whole Parquet file")
+        if kind == "vehiclemag":
             return "vehiclemag-parquet"
-        with open(p, "rb") as fh:
-            if fh.read(4) == b"PAR1":
-                raise InputError(f"log {p}: a Parquet file without 'vehiclemag' metadata (not written by "
-                                 f"vehiclemag). Known formats: {_known()}")
+        if kind == "other":
+            raise InputError(f"log {p}: a Parquet file without 'vehiclemag' metadata (not written by "
+                             f"vehiclemag). Known formats: {_known()}")
     folder = recording_folder(p)
     mag = folder / "magnetometer.txt"
     if (p.is_dir() or p.suffix == ".txt") and mag.is_file():

@@ -184,10 +184,38 @@ def _rotation(comp: dict, where: str, path: Path) -> Rotation:
     return Rotation.from_euler("ZYX", zyx, degrees=True)
 
 
+def _stl_problem(path: Path) -> str | None:
+    """Why ``path`` is not an STL file (binary: 80-byte header, triangle count, 50 bytes per
+    triangle; ASCII: text from ``solid``), or None. Checked before trimesh, whose errors on
+    arbitrary bytes speak of text encodings, not of STL."""
+    data = path.read_bytes()
+    if not data:
+        return "an empty file (0 bytes)"
+    if len(data) >= 84:
+        n = int.from_bytes(data[80:84], "little")
+        if len(data) == 84 + 50 * n:
+            return None if n > 0 else "a binary STL with no triangles"
+    if data.lstrip()[:5].lower() == b"solid":
+        try:
+            data.decode("ascii")
+        except UnicodeDecodeError:
+            return "begins as ASCII STL ('solid') but holds non-ASCII bytes"
+        return None
+    if len(data) >= 84:
+        n = int.from_bytes(data[80:84], "little")
+        return (f"neither binary STL (its header counts {n:,} triangles, which take {84 + 50 * n:,} bytes; "
+                f"the file has {len(data):,}: truncated or not STL) nor ASCII STL (text from 'solid')")
+    return f"too short for STL ({len(data)} bytes) and not ASCII STL text"
+
+
 def load_mesh(mesh_path: Path, kind: str, where: str) -> trimesh.Trimesh:
     """Load and check a component mesh; errors name the file and the component."""
     if not mesh_path.is_file():
         raise InputError(f"{where}: mesh file {mesh_path} not found")
+    if mesh_path.suffix.lower() == ".stl":
+        problem = _stl_problem(mesh_path)
+        if problem:
+            raise GeometryError(f"{where}: mesh {mesh_path}: not an STL file: {problem}")
     try:
         loaded = trimesh.load(mesh_path, force="mesh", process=False)
     except Exception as err:  # trimesh raises many types for bad files
