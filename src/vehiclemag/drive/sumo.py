@@ -329,15 +329,16 @@ class SumoSession:
         return dict(zip(edges, labels.tolist()))
 
     def _targets_from(self, edge: str) -> list[str]:
-        """Edges the ego can reach from ``edge`` and leave again: its component (the largest one
-        if ``edge`` is a dead end or unknown)."""
+        """Edges the ego can reach from ``edge`` and leave again: its component; the largest one
+        if ``edge`` is a dead end or unknown; every edge on a net without loops (a road test)."""
         edges = self._candidate_edges()
         label = self._component.get(edge)
         same = [e for e in edges if self._component[e] == label] if label is not None else []
         if len(same) >= 2:
             return same
         counts = np.bincount(list(self._component.values()))
-        return [e for e in edges if self._component[e] == int(counts.argmax())]
+        largest = [e for e in edges if self._component[e] == int(counts.argmax())]
+        return largest if len(largest) >= 2 else edges
 
     def _random_route_from(self, start: str, tries: int = 200):
         ls = self._libsumo
