@@ -13,20 +13,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    import math
-
     from vehiclemag.sensing.sensors import SUITES
 
-    if args.json:
-        def clean(d):
-            if isinstance(d, dict):
-                return {k: clean(v) for k, v in d.items()}
-            if isinstance(d, (list, tuple)):
-                return [clean(v) for v in d]
-            if isinstance(d, float) and math.isinf(d):
-                return None  # no limit
-            return d
-        print_json({"default": DEFAULT_SENSOR, "suites": [clean(s.as_dict()) for s in SUITES.values()]})
+    if args.json:  # an infinite limit (none) is written as null
+        print_json({"default": DEFAULT_SENSOR, "suites": [s.as_dict() for s in SUITES.values()]})
         return 0
     print(f"sensor presets (default {DEFAULT_SENSOR}); magnetometer range, LSB, noise at 100 Hz, offset 1-sigma")
     for name, s in SUITES.items():
