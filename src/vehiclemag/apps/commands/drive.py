@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from vehiclemag.drive import defaults
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands import _args
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
 
 
@@ -16,7 +17,7 @@ def register(sub) -> None:
     src.add_argument("--net", metavar="FILE", help="any SUMO .net.xml")
     p.add_argument("--routes", metavar="FILE", nargs="+", default=[], help="route files for --net")
     p.add_argument("--ego", metavar="ID", help="ego vehicle id in --routes")
-    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=float,
+    p.add_argument("--anchor", metavar=("LON", "LAT"), nargs=2, type=_args.finite,
                    help="lon/lat [deg] of the origin of a --net without projection")
     p.add_argument("--vehicle", metavar="V", default=defaults.DEFAULT_VEHICLE,
                    help=f"preset or TOML file (default {defaults.DEFAULT_VEHICLE}); 'none' for free space")
@@ -24,15 +25,18 @@ def register(sub) -> None:
                    help=f"mount preset or POINT:ORIENTATION (default {defaults.DEFAULT_MOUNT}; see `vehiclemag mounts`)")
     p.add_argument("--sensor", metavar="NAME", default=defaults.DEFAULT_SENSOR,
                    help=f"sensor preset (default {defaults.DEFAULT_SENSOR}; see `vehiclemag sensors`)")
-    p.add_argument("--duration", metavar="S", type=float, required=True, help="drive length [s]")
-    p.add_argument("--rate", metavar="HZ", type=float, default=defaults.DEFAULT_RATE_HZ,
+    p.add_argument("--duration", metavar="S", type=_args.positive, required=True, help="drive length [s]")
+    p.add_argument("--rate", metavar="HZ", type=_args.positive, default=defaults.DEFAULT_RATE_HZ,
                    help=f"mag/acc/gyro rate [Hz] (default {defaults.DEFAULT_RATE_HZ:g})")
-    p.add_argument("--seed", metavar="K", type=int, required=True, help="seed of SUMO, routing and the sensors")
+    p.add_argument("--seed", metavar="K", type=_args.seed, required=True, help="seed of SUMO, routing and the sensors")
     p.add_argument("--currents", metavar="MODEL", default="default", choices=("default", "steady", "toggling"),
                    help="12 V load process: default (rare steps of a few A), steady, toggling (full feeds on/off)")
     p.add_argument("--no-traffic", action="store_true", help="leave out the neighbours' dipole fields")
     p.add_argument("--traffic-vehicle", metavar="V",
                    help="vehicle model for the neighbours' moments (default: the ego's vehicle)")
+    p.add_argument("--vclass", metavar="CLASS", default="passenger",
+                   help="SUMO vehicle class of the ego (default passenger), for nets whose roads allow only "
+                        "some classes")
     p.add_argument("--out", metavar="LOG.parquet", required=True)
     p.add_argument("--csv", metavar="LOG.csv", help="also export the log as CSV (+ .json metadata)")
     add_json_flag(p)
@@ -41,18 +45,23 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from vehiclemag.chain import DriveChain
-    from vehiclemag.drive import scenarios
+    from vehiclemag.drive import scenarios, sumo
 
     if args.net:
         sc = scenarios.from_files(args.net, args.routes, ego_id=args.ego, anchor=args.anchor)
     else:
         if args.routes or args.anchor or args.ego:
             raise InputError("--routes/--anchor/--ego go with --net, not with --scenario")
-        sc = args.scenario or defaults.DEFAULT_SCENARIO
+        sc = scenarios.get(args.scenario or defaults.DEFAULT_SCENARIO)
     chain = DriveChain(vehicle=None if args.vehicle.lower() == "none" else args.vehicle, mount=args.mount,
                        scenario=sc, sensor=args.sensor, duration_s=args.duration, rate_hz=args.rate,
                        seed=args.seed, currents=args.currents, traffic=not args.no_traffic,
-                       traffic_vehicle=args.traffic_vehicle)
+                       traffic_vehicle=args.traffic_vehicle,
+                       sumo=sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND, vehicle_class=args.vclass))
+    vehicle = chain.vehicle  # the chain checked the cheap inputs; the outputs before the drive
+    inputs = [sc.net_file, *sc.route_files, args.traffic_vehicle, vehicle and getattr(vehicle, "source", None)]
+    check_output_file(args.out, "--out", inputs=inputs)
+    check_output_file(args.csv, "--csv", inputs=inputs + [args.out])
     result = chain.run()
     log = result.log
     path = log.save_parquet(args.out)
