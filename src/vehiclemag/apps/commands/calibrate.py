@@ -13,7 +13,23 @@ from vehiclemag.apps.commands._output import _default, add_json_flag, print_json
 def _format_arg(p) -> None:
     p.add_argument("--format", metavar="NAME|MAPPING.toml",
                    help="log format (default: detected): vehiclemag-parquet, sensorlogger, android-text, ios-text, "
-                        "or a mapping TOML")
+                        "rosbag, ulog, dataflash, or a mapping TOML")
+    p.add_argument("--topic", "--stream", metavar="KEY=VALUE", action="append", default=[], dest="topic",
+                   help="rosbag/ulog/dataflash: choose a topic or stream, repeatable (mag=/imu/mag, "
+                        "mag=vehicle_magnetometer, mag=calibrated, stamps=receive; docs/log-formats.md)")
+
+
+def log_options(args) -> dict:
+    """The ``--topic KEY=VALUE`` pairs as a dict (InputError for a malformed or repeated key)."""
+    from vehiclemag.errors import InputError
+
+    out = {}
+    for item in args.topic:
+        key, sep, value = item.partition("=")
+        if not sep or not key or not value or key in out:
+            raise InputError(f"--topic {item!r}: expected KEY=VALUE, each key once (e.g. --topic mag=/imu/mag)")
+        out[key] = value
+    return out
 
 
 def register(sub) -> None:
@@ -42,7 +58,7 @@ def run(args) -> int:
     from vehiclemag.evaluation.evaluate import make_calibrator
     from vehiclemag.io.detect import load_log
 
-    log = load_log(args.log, format=args.format)
+    log = load_log(args.log, format=args.format, options=log_options(args))
     data = log.to_calibration_data()
     cal = make_calibrator(args.method)
     res = cal.fit(data).result_

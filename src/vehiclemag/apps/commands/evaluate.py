@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from vehiclemag.apps.commands._output import add_json_flag, print_json
-from vehiclemag.apps.commands.calibrate import _format_arg
+from vehiclemag.apps.commands.calibrate import _format_arg, log_options
 from vehiclemag.errors import InputError
 
 
@@ -29,10 +29,18 @@ def run(args) -> int:
 
     if args.details and not args.json:
         raise InputError("--details goes with --json")
-    log = load_log(args.log, format=args.format)
+    from vehiclemag.io.autopilot_calibration import side_by_side, side_by_side_text
+
+    log = load_log(args.log, format=args.format, options=log_options(args))
     ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
+    autopilot = side_by_side(log, ev)  # the autopilot's own calibration (ULog, DataFlash) beside the fits
     if args.json:
-        print_json(ev.as_dict(details=args.details))
+        out = ev.as_dict(details=args.details)
+        if autopilot:
+            out["autopilot_calibration"] = autopilot
+        print_json(out)
     else:
         print(ev.table())
+        if autopilot:
+            print(side_by_side_text(autopilot))
     return 0
