@@ -142,22 +142,28 @@ def _ulog_msg(kind: str, payload: bytes) -> bytes:
 def write_ulog(path, topics: dict, params: dict, *, start_us: int = 1_000_000) -> Path:
     """A ULog file. ``topics``: name -> (fields [(type, name)], rows [tuple]) with the first field
     ``uint64_t timestamp`` [µs]; array fields as ``("float[3]", "x")`` take a 3-tuple.
-    ``params``: name -> float (written ``float``) or int (``int32_t``)."""
+    ``params``: name -> float (written ``float``) or int (``int32_t``). A topic key ``name#k`` is
+    instance (multi id) ``k`` of ``name``."""
     out = bytearray(b"ULog\x01\x12\x35\x01" + struct.pack("<Q", start_us))
     out += _ulog_msg("B", bytes(40))
     for name, value in params.items():
         key = (f"int32_t {name}" if isinstance(value, int) else f"float {name}").encode()
         out += _ulog_msg("P", bytes([len(key)]) + key + struct.pack("<i" if isinstance(value, int) else "<f", value))
     packers = {}
-    for msg_id, (name, (fields, _)) in enumerate(topics.items()):
-        out += _ulog_msg("F", f"{name}:{''.join(f'{t} {n};' for t, n in fields)}".encode())
+    formats = set()
+    for msg_id, (key, (fields, _)) in enumerate(topics.items()):
+        name, _, multi = key.partition("#")
+        if name not in formats:
+            out += _ulog_msg("F", f"{name}:{''.join(f'{t} {n};' for t, n in fields)}".encode())
+            formats.add(name)
         fmt = "<"
         for t, _ in fields:
             base, _, count = t.partition("[")
             fmt += (count.rstrip("]") if count else "") + _ULOG_TYPES[base]
-        packers[name] = (msg_id, struct.Struct(fmt))
-    for name, (msg_id, _) in packers.items():
-        out += _ulog_msg("A", struct.pack("<BH", 0, msg_id) + name.encode())
+        packers[key] = (msg_id, struct.Struct(fmt))
+    for key, (msg_id, _) in packers.items():
+        name, _, multi = key.partition("#")
+        out += _ulog_msg("A", struct.pack("<BH", int(multi or 0), msg_id) + name.encode())
     records = []
     for name, (fields, rows) in topics.items():
         msg_id, st = packers[name]
@@ -279,3 +285,18 @@ def write_dataflash(log: SensorLog, path, *, params=None, offsets_mG=(0, 0, 0), 
         w.write(*rec)
     Path(path).write_bytes(bytes(w.out))
     return Path(path)
+
+
+def frd_drive(n=4000, rate_hz=40.0, seed=5):
+    """A simulated drive (free space, AK09916, circles at 8 m/s) with the sensor axes FRD: the
+    autopilots' frame, so the importers' mount ``diag(1, -1, -1)`` is the true one."""
+    from scipy.spatial.transform import Rotation
+
+    from tests._drives import circle_drive
+    from vehiclemag.sensing.earth_field import EarthField
+    from vehiclemag.sensing.simulate import simulate
+    from vehiclemag.vehicle.mount import Mount
+
+    mount = Mount("frd", "dashboard", Rotation.from_matrix(R_BODY_FROM_FRD), "frd", "autopilot axes FRD")
+    ef = EarthField.constant(50e-6, np.radians(12.0), np.radians(65.0))
+    return simulate(None, mount, circle_drive(n=n, rate_hz=rate_hz), "AK09916", seed=seed, earth_field=ef)
