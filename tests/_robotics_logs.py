@@ -95,7 +95,7 @@ def write_bag(log: SensorLog, path, kind: str = "ros1", *, frame_id: str = "imu_
         ps = float(g["pos_sigma_m"][i]) ** 2
         fix = bool(g["fix"][i])
         msgs.append((k, topics[2], Fix.__msgtype__, Fix(
-            header=header(k, "gps"), status=Status(status=0 if fix else -1, service=1),
+            header=header(k, "gps_antenna"), status=Status(status=0 if fix else -1, service=1),
             latitude=float(g["lat_deg"][i]), longitude=float(g["lon_deg"][i]), altitude=float(g["alt_m"][i]),
             position_covariance=np.array([ps, 0, 0, 0, ps, 0, 0, 0, 4 * ps]), position_covariance_type=2)))
         v, c, sv = float(g["speed_mps"][i]), float(g["course_rad"][i]), float(g["speed_sigma_mps"][i]) ** 2
@@ -103,7 +103,7 @@ def write_bag(log: SensorLog, path, kind: str = "ros1", *, frame_id: str = "imu_
         cov[0] = cov[7] = sv
         cov[14] = sv
         msgs.append((k, topics[3], TwC.__msgtype__, TwC(
-            header=header(k, "gps"), twist=TwS(twist=Tw(linear=vec((v * np.sin(c), v * np.cos(c), 0.0)),
+            header=header(k, "gps_antenna"), twist=TwS(twist=Tw(linear=vec((v * np.sin(c), v * np.cos(c), 0.0)),
                                                         angular=vec((0.0, 0.0, 0.0))), covariance=cov))))
     for topic, msgtype, items in extra:
         for t_s, m in items:
@@ -272,14 +272,19 @@ def write_dataflash(log: SensorLog, path, *, params=None, offsets_mG=(0, 0, 0), 
     for k, wv, f in zip(us(log.acc.t_s), log.gyro["w_radps"], log.acc["f_mps2"]):
         recs.append((int(k), 1, ("IMU", int(k), 0, *map(float, wv), *map(float, f), 0, 0, 25.0, 1, 1, 400, 400)))
     g = log.gnss
+
+    def v(key, i):  # a receiver without a fix logs zeros
+        x = float(g[key][i])
+        return x if np.isfinite(x) else 0.0
+
     for i, k in enumerate(us(g.t_s)):
         gps_s = T0_NS / 1e9 + round(float(g.t_s[i]) * 1e6) / 1e6 - _GPS_EPOCH_S + _LEAP_S
         wk, ms = int(gps_s // 604800), int(round((gps_s % 604800) * 1000))
-        recs.append((int(k), 2, ("GPS", int(k), 0, 3 if g["fix"][i] else 1, ms, wk, 12, 0.8, float(g["lat_deg"][i]),
-                                 float(g["lon_deg"][i]), float(g["alt_m"][i]), float(g["speed_mps"][i]),
-                                 float(np.degrees(g["course_rad"][i])), 0.0, 0.0, 1)))
-        recs.append((int(k), 3, ("GPA", int(k), 0, 1.0, float(g["pos_sigma_m"][i]), 1.0,
-                                 float(g["speed_sigma_mps"][i]), 0.0, 1, ms, 200)))
+        recs.append((int(k), 2, ("GPS", int(k), 0, 3 if g["fix"][i] else 1, ms, wk, 12, 0.8, v("lat_deg", i),
+                                 v("lon_deg", i), v("alt_m", i), v("speed_mps", i),
+                                 float(np.degrees(v("course_rad", i))), 0.0, 0.0, 1)))
+        recs.append((int(k), 3, ("GPA", int(k), 0, 1.0, v("pos_sigma_m", i), 1.0, v("speed_sigma_mps", i), 0.0, 1,
+                                 ms, 200)))
     recs.sort(key=lambda r: (r[0], r[1]))
     for _, _, rec in recs:
         w.write(*rec)

@@ -37,10 +37,40 @@ def test_each_container_reads_back_the_signals(kind, ref, tmp_path):
         _same(log, ref)
         m = log.metadata
         assert m["topics"] == {"mag": "/imu/mag", "imu": "/imu/data", "fix": "/fix", "vel": "/vel"}
-        assert m["frame_ids"]["/imu/mag"] == "imu_link" and m["frame_ids"]["/fix"] == "gps"
+        assert m["frame_ids"]["/imu/mag"] == "imu_link" and m["frame_ids"]["/fix"] == "gps_antenna"
         assert m["time_sources"] == {"mag": "header.stamp", "imu": "header.stamp", "gnss": "header.stamp"}
         assert m["t0_utc"] == "2025-06-15T08:00:00+00:00" and m["t0_stamp_ns"] == T0_NS
         assert "R_body_from_phone" not in log.constants  # imu_link: the mount is not known
+
+
+@pytest.mark.parametrize("kind", ["ros1", "db3"])
+def test_wire_decoding_matches_full_deserialization(kind, ref, tmp_path):
+    """The fast path (values at their wire offsets) against rosbags' deserializer, every message;
+    also a TwistStamped without covariance and a NavSatFix with an odd-length frame id."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    from vehiclemag.io._ros_wire import extract, from_message
+
+    ts = get_typestore(Stores.ROS1_NOETIC if kind == "ros1" else Stores.ROS2_HUMBLE)
+    T = ts.types
+    st = T["builtin_interfaces/msg/Time"](sec=1_749_974_400, nanosec=123)
+    hdr = (T["std_msgs/msg/Header"](seq=0, stamp=st, frame_id="gps_antenna") if kind == "ros1"
+           else T["std_msgs/msg/Header"](stamp=st, frame_id="gps_antenna"))
+    V = T["geometry_msgs/msg/Vector3"]
+    tw = T["geometry_msgs/msg/TwistStamped"](header=hdr, twist=T["geometry_msgs/msg/Twist"](
+        linear=V(x=1.5, y=-2.5, z=0.1), angular=V(x=0.0, y=0.0, z=0.0)))
+    p = write_bag(ref, tmp_path / ("a.bag" if kind == "ros1" else "a"), kind,
+                  extra=[("/vel_plain", "geometry_msgs/msg/TwistStamped", [(0.5, tw)])])
+    roles = {"/imu/mag": "mag", "/imu/data": "imu", "/fix": "fix", "/vel": "vel", "/vel_plain": "vel"}
+    n = 0
+    with AnyReader([p]) as reader:
+        for conn, _, raw in reader.messages():
+            role = roles[conn.topic]
+            fast = extract(role, conn.msgtype, raw, kind != "ros1")
+            assert fast == from_message(role, reader.deserialize(raw, conn.msgtype)), conn.topic
+            n += 1
+    assert n == 2 * len(ref) + 2 * len(ref.gnss) + 1
 
 
 def test_renamed_file_is_detected_and_read(ref, tmp_path):

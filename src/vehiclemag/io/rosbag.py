@@ -60,6 +60,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 
 from ._messages import SampleBuffer, assemble, option_choice, option_number, parse_options, require_module
+from ._ros_wire import extract, from_message
 
 FORMAT_NAME = "rosbag"
 _ROLES = {
@@ -126,15 +127,6 @@ def _named_for_reader(path: Path, kind: str):
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def _stamp_ns(msg, where: str) -> int:
-    st = msg.header.stamp
-    ns = int(st.sec) * 1_000_000_000 + int(st.nanosec)
-    if ns <= 0:
-        raise InputError(f"{where}: header.stamp is {st.sec}.{st.nanosec:09d}: the driver does not stamp its "
-                         "messages; read the receive times with --topic stamps=receive")
-    return ns
-
-
 def choose_topics(topics: dict, wanted: dict, where: str, roles=_ROLES, skip=()) -> dict:
     """Role -> topic: the given one (checked) or the only topic of a taken type; None if absent."""
     chosen = {}
@@ -157,10 +149,6 @@ def choose_topics(topics: dict, wanted: dict, where: str, roles=_ROLES, skip=())
                              f"choose one with --topic {role}=TOPIC")
         chosen[role] = cands[0] if cands else None
     return chosen
-
-
-def _vector(v) -> tuple:
-    return (float(v.x), float(v.y), float(v.z))
 
 
 def _open_reader(path: Path):
@@ -237,39 +225,43 @@ def _read(reader, path, where, kind, opts, stamps, vel_match_ns, mapping):
     counts = {"imu_acc_not_provided": 0, "imu_gyro_not_provided": 0}
     conns = [c for c in reader.connections if c.topic in by_topic]
     deser = reader.deserialize
+    ros2 = kind != "ros1"
     for conn, t_recv, raw in reader.messages(connections=conns):
-        msg = deser(raw, conn.msgtype)
         roles = by_topic[conn.topic]
         if "mapping" in roles:
-            mapping.add(mapped, msg, t_recv, use_receive, where, conn.topic, time_sources)
+            mapping.add(mapped, deser(raw, conn.msgtype), t_recv, use_receive, where, conn.topic, time_sources)
             roles = [r for r in roles if r != "mapping"]
             if not roles:
                 continue
-        w = f"{where}: topic {conn.topic!r}"
-        t = t_recv if use_receive else _stamp_ns(msg, w)
-        frame_ids.setdefault(conn.topic, msg.header.frame_id)
         for role in roles:
+            got = extract(role, conn.msgtype, raw, ros2) or from_message(role, deser(raw, conn.msgtype))
+            stamp, frame, v = got
+            if use_receive:
+                t = t_recv
+            elif stamp <= 0:
+                raise InputError(f"{where}: topic {conn.topic!r}: header.stamp is 0.000000000: the driver does not "
+                                 "stamp its messages; read the receive times with --topic stamps=receive")
+            else:
+                t = stamp
+            frame_ids.setdefault(conn.topic, frame)
             if role == "mag":
-                buffers["mag"].add(t, _vector(msg.magnetic_field))
+                buffers["mag"].add(t, v)
             elif role == "imu":
-                if msg.linear_acceleration_covariance[0] == -1.0:
+                if v[3] == -1.0:
                     counts["imu_acc_not_provided"] += 1
                 else:
-                    buffers["acc"].add(t, _vector(msg.linear_acceleration))
-                if msg.angular_velocity_covariance[0] == -1.0:
+                    buffers["acc"].add(t, v[:3])
+                if v[7] == -1.0:
                     counts["imu_gyro_not_provided"] += 1
                 else:
-                    buffers["gyro"].add(t, _vector(msg.angular_velocity))
+                    buffers["gyro"].add(t, v[4:7])
             elif role == "fix":
-                cov = msg.position_covariance
-                sig = math.sqrt(0.5 * (cov[0] + cov[4])) if msg.position_covariance_type > 0 else math.nan
-                fixes.add(t, (1.0 if msg.status.status >= 0 else 0.0, msg.longitude, msg.latitude, msg.altitude,
-                              sig))
-            elif role == "vel":
-                tw = msg.twist.twist if hasattr(msg.twist, "covariance") else msg.twist
-                cov = msg.twist.covariance if hasattr(msg.twist, "covariance") else None
-                sv = math.sqrt(0.5 * (cov[0] + cov[7])) if cov is not None and cov[0] > 0 else math.nan
-                vels.add(t, (float(tw.linear.x), float(tw.linear.y), sv))
+                status, lat, lon, alt, c0, c4, ctype = v
+                sig = math.sqrt(0.5 * (c0 + c4)) if ctype > 0 else math.nan
+                fixes.add(t, (1.0 if status >= 0 else 0.0, lon, lat, alt, sig))
+            else:
+                sv = math.sqrt(0.5 * (v[2] + v[3])) if len(v) == 4 and v[2] > 0 else math.nan
+                vels.add(t, (v[0], v[1], sv))
     for role in ("mag", "imu"):
         if chosen.get(role):
             time_sources[role] = "receive time" if use_receive else "header.stamp"
