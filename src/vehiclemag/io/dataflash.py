@@ -34,6 +34,7 @@ evaluate command prints it beside vehiclemag's fits.
 from __future__ import annotations
 
 import datetime as _dt
+import math
 from pathlib import Path
 
 import numpy as np
@@ -80,6 +81,21 @@ def compass_params(params: dict, instance: int) -> dict | None:
             "soft_iron_inv": (scale * M).tolist(), "frame": "body FRD"}
 
 
+def _mag_field(rows, cals, mode: str) -> np.ndarray:
+    """MAG rows -> the field [T]: as logged, or the raw reading ``M⁻¹ (MagX - MOX) / s - OfsX`` with the
+    calibration in force at each row (``cals``: inverses of ``s·M``)."""
+    a = np.array([r[1:10] for r in rows], float).reshape(-1, 9)
+    b = a[:, 0:3]
+    if mode == "raw":
+        which = np.array([r[10] for r in rows], int)
+        out = np.empty_like(b)
+        for k, inv in enumerate(cals):
+            sel = which == k
+            out[sel] = (b[sel] - a[sel, 6:9]) @ inv.T - a[sel, 3:6]
+        b = out
+    return b * _T_PER_MG
+
+
 def _utc_offset_ns(time_us: int, week: int, ms: int) -> int:
     utc = _GPS_EPOCH + _dt.timedelta(weeks=week, milliseconds=ms) - _dt.timedelta(seconds=_LEAP_S)
     utc_ns = int(round(utc.timestamp() * 1e3)) * 1_000_000
@@ -106,8 +122,9 @@ def load_dataflash(path, topics=None):
     except Exception as err:  # noqa: BLE001 - pymavlink's errors for a damaged file
         raise InputError(f"{where}: cannot be read ({err})") from None
     old = "" if instance == 0 else str(instance + 1)  # MAG2/IMU2 of old logs
-    names = {"MAG", "IMU", "GPS", "GPA", "PARM", "MAG" + old, "IMU" + old}
-    mag = SampleBuffer(f"{where}: MAG instance {instance}", 3)
+    names = sorted({"MAG", "IMU", "GPS", "GPA", "PARM", "MAG" + old, "IMU" + old})
+    mag_rows = []  # TimeUS, MagX/Y/Z, OfsX/Y/Z, MOX/Y/Z, index of the calibration in force
+    cals = []
     acc = SampleBuffer(f"{where}: IMU instance {instance} (AccX/Y/Z)", 3)
     gyro = SampleBuffer(f"{where}: IMU instance {instance} (GyrX/Y/Z)", 3)
     gps_rows, gpa = [], {}
@@ -118,7 +135,7 @@ def load_dataflash(path, topics=None):
     utc_offset = None
     seen = set()
     while True:
-        m = reader.recv_match(type=list(names))
+        m = reader.recv_match(type=names)
         if m is None:
             break
         typ = m.get_type()
@@ -133,34 +150,32 @@ def load_dataflash(path, topics=None):
         if typ in ("MAG", "MAG" + old) and (inst == instance if inst is not None else typ == "MAG" + old):
             if first_params is None:
                 first_params = dict(params)
-            b = np.array([m.MagX, m.MagY, m.MagZ], float)
-            if mode == "raw":
+            if mode == "raw" and cal is None:
+                cal = compass_params(params, instance)
                 if cal is None:
-                    cal = compass_params(params, instance)
-                    if cal is None:
-                        raise InputError(f"{where}: no COMPASS_OFS{_PARAM_SUFFIX.get(instance, '?')}_X parameter "
-                                         f"before MAG sample {len(mag)}; the raw field cannot be recovered (read "
-                                         "ArduPilot's corrected field with --topic mag=calibrated)")
-                    inv = np.linalg.inv(cal["scale"] * np.asarray(cal["M"]))
-                mot = np.array([m.MOX, m.MOY, m.MOZ], float)
-                ofs = np.array([m.OfsX, m.OfsY, m.OfsZ], float)
-                b = inv @ (b - mot) - ofs
-            mag.add(int(m.TimeUS) * 1000, tuple(b * _T_PER_MG))
+                    raise InputError(f"{where}: no COMPASS_OFS{_PARAM_SUFFIX.get(instance, '?')}_X parameter "
+                                     f"before MAG sample {len(mag_rows)}; the raw field cannot be recovered (read "
+                                     "ArduPilot's corrected field with --topic mag=calibrated)")
+                cals.append(np.linalg.inv(cal["scale"] * np.asarray(cal["M"])))
+            mag_rows.append((m.TimeUS, m.MagX, m.MagY, m.MagZ, m.OfsX, m.OfsY, m.OfsZ, m.MOX, m.MOY, m.MOZ,
+                             len(cals) - 1))
         elif typ in ("IMU", "IMU" + old) and (inst == instance if inst is not None else typ == "IMU" + old):
             t = int(m.TimeUS) * 1000
             acc.add(t, (m.AccX, m.AccY, m.AccZ))
             gyro.add(t, (m.GyrX, m.GyrY, m.GyrZ))
         elif typ == "GPS" and (inst is None or inst == instance):
             fix = m.Status >= 3
-            gps_rows.append((int(m.TimeUS), fix, m.Lng, m.Lat, m.Alt, m.Spd, np.radians(m.GCrs)))
+            gps_rows.append((int(m.TimeUS), fix, m.Lng, m.Lat, m.Alt, m.Spd, math.radians(m.GCrs)))
             if fix and utc_offset is None and m.GWk > 0:
                 utc_offset = _utc_offset_ns(int(m.TimeUS), int(m.GWk), int(m.GMS))
         elif typ == "GPA" and (inst is None or inst == instance):
             gpa[int(m.TimeUS)] = (m.HAcc, m.SAcc)
     if "MAG" + old not in seen and "MAG" not in seen:
         raise InputError(f"{where}: no MAG messages (the magnetometer); messages read: {sorted(seen) or 'none'}")
-    if not len(mag):
+    if not mag_rows:
         raise InputError(f"{where}: no MAG messages of instance {instance}")
+    mag = SampleBuffer(f"{where}: MAG instance {instance}", 3)
+    mag.extend(np.array([r[0] for r in mag_rows], dtype=np.int64) * 1000, _mag_field(mag_rows, cals, mode))
     meta = {"format": FORMAT_NAME, "source_file": path.name, "axes": "ArduPilot body FRD (x forward, y right, "
             "z down)", "instance": instance, "not_imported": {},
             "mag_source": ("raw (ArduPilot's COMPASS_* correction undone: M^-1 (MagX - MOX) / scale - OfsX)"
