@@ -63,7 +63,8 @@ def write_bag(log: SensorLog, path, kind: str = "ros1", *, frame_id: str = "imu_
     ros1 = kind == "ros1"
     ts = get_typestore(Stores.ROS1_NOETIC if ros1 else Stores.ROS2_HUMBLE)
     T = ts.types
-    Time, Vec, Quat = T["builtin_interfaces/msg/Time"], T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Quaternion"]
+    Time, Vec = T["builtin_interfaces/msg/Time"], T["geometry_msgs/msg/Vector3"]
+    Quat = T["geometry_msgs/msg/Quaternion"]
     Header = T["std_msgs/msg/Header"]
 
     def header(t_ns, frame):

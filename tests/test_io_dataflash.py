@@ -54,8 +54,9 @@ def test_raw_field_recovered_through_matrix_scale_and_motor(tmp_path):
     M = np.array([[dia[0], odi[0], odi[1]], [odi[0], dia[1], odi[2]], [odi[1], odi[2], dia[2]]])
     mot = np.array([3.0, -2.0, 5.0])
     logged = np.round((scale * (raw_mG + ofs)) @ M.T + mot)  # ArduPilot: M s (raw + ofs) + mot, int16 mG
-    params = {**{f"COMPASS_OFS_{a}": v for a, v in zip("XYZ", ofs)}, **{f"COMPASS_DIA_{a}": v for a, v in zip("XYZ", dia)},
-              **{f"COMPASS_ODI_{a}": v for a, v in zip("XYZ", odi)}, "COMPASS_SCALE": scale}
+    params = {f"COMPASS_{k}_{a}": v for k, vec in (("OFS", ofs), ("DIA", dia), ("ODI", odi))
+              for a, v in zip("XYZ", vec)}
+    params["COMPASS_SCALE"] = scale
     recs = [("MAG", 10_000 + 20_000 * i, 0, *map(int, logged[i]), *map(int, ofs), *map(int, mot), 1, 0)
             for i in range(len(raw_mG))]
     p = tmp_path / "m.bin"

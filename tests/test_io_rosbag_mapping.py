@@ -134,5 +134,6 @@ def test_custom_message_type(ref, tmp_path):
     np.testing.assert_allclose(log.mag.t_s, ref.mag.t_s, atol=1e-9)
     assert log.gnss is None
     toml.write_text(toml.read_text().replace("magnetic.z", "magnetic.w"))
-    with pytest.raises(InputError, match=r"message 0: the message has no field 'magnetic.w' \('w' not in \['x', 'y', 'z'\]"):
+    with pytest.raises(InputError, match=r"message 0: the message has no field 'magnetic.w' "
+                                         r"\('w' not in \['x', 'y', 'z'\]"):
         load_log(p, format=toml)

@@ -102,6 +102,11 @@ def test_errors(ref, tmp_path):
         load_log(p, options={"mag": "mag"})
     with pytest.raises(InputError, match=r"mag_instance='first', expected an integer"):
         load_log(p, options={"mag_instance": "first"})
+    topics = ulog_topics(ref)
+    rows = topics["sensor_mag"][1]
+    rows[5] = rows[5][:3] + (float("nan"),) + rows[5][4:]
+    with pytest.raises(InputError, match=r"topic 'sensor_mag': sample 5 \(in time order\) holds \[nan, "):
+        load_log(write_ulog(tmp_path / "nan.ulg", topics, {}))
     (tmp_path / "x.ulg").write_bytes(b"ULag" + bytes(20))
     with pytest.raises(InputError, match="does not start with the ULog magic"):
         load_log(tmp_path / "x.ulg", format="ulog")

@@ -58,8 +58,8 @@ def option_number(opts: dict, key: str, default, typ, where: str):
     try:
         return typ(opts.get(key, default))
     except ValueError:
-        raise InputError(f"{where}: --topic {key}={opts[key]!r}, expected a{'n integer' if typ is int else ' number'}") \
-            from None
+        what = "an integer" if typ is int else "a number"
+        raise InputError(f"{where}: --topic {key}={opts[key]!r}, expected {what}") from None
 
 
 class SampleBuffer:
@@ -125,6 +125,10 @@ def assemble(buffers: dict, meta: dict, constants=None, *, utc_offset_ns: int | 
     streams = {}
     for name, (t_ns, v, _) in arrays.items():
         t = (t_ns - t0) * 1e-9
+        if name != "gnss" and not np.isfinite(v).all():
+            i = int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])
+            raise InputError(f"{buffers[name].where}: sample {i} (in time order) holds {v[i].tolist()}; "
+                             "expected finite numbers")
         meta["sources"].setdefault(name, buffers[name].where)
         if name == "mag":
             streams[name] = Stream("mag", {"t_s": t, "b_T": v}, copy=False)

@@ -58,6 +58,7 @@ from pathlib import Path
 import numpy as np
 
 from vehiclemag.errors import InputError
+from vehiclemag.sensing.sensor_log import SensorLog
 
 from ._messages import SampleBuffer, assemble, option_choice, option_number, parse_options, require_module
 from ._ros_wire import extract, from_message
@@ -158,7 +159,7 @@ def _open_reader(path: Path):
     return AnyReader([path], default_typestore=get_typestore(Stores.LATEST))
 
 
-def load_rosbag(path, topics=None, *, mapping=None) -> "SensorLog":  # noqa: F821
+def load_rosbag(path, topics=None, *, mapping=None) -> SensorLog:
     """Read a ROS 1 or ROS 2 bag (see the module docstring) into a SensorLog.
 
     ``topics``: options (``--topic KEY=VALUE``): role -> topic name, ``stamps`` and
