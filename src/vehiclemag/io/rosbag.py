@@ -268,7 +268,7 @@ def _read(reader, path, where, kind, opts, stamps, vel_match_ns, mapping):
             time_sources[role] = "receive time" if use_receive else "header.stamp"
     buffers.update(mapped)
     if fixes is not None:
-        buffers["gnss"] = _gnss_buffer(fixes, vels, vel_match_ns, where, counts)
+        buffers["gnss"] = _gnss_buffer(fixes, vels, vel_match_ns, counts)
         time_sources["gnss"] = "receive time" if use_receive else "header.stamp"
     meta = {"format": FORMAT_NAME, "bag_kind": kind, "source_file": path.name, "topics": chosen,
             "topic_types": topic_types, "frame_ids": frame_ids, "time_sources": time_sources,
@@ -291,7 +291,7 @@ def _read(reader, path, where, kind, opts, stamps, vel_match_ns, mapping):
     return assemble(buffers, meta, consts, utc_offset_ns=0)
 
 
-def _gnss_buffer(fixes: SampleBuffer, vels: SampleBuffer | None, match_ns: int, where: str, counts) -> SampleBuffer:
+def _gnss_buffer(fixes: SampleBuffer, vels: SampleBuffer | None, match_ns: int, counts) -> SampleBuffer:
     """One GNSS row per fix; speed/course from the velocity with the nearest stamp within ``match_ns``."""
     tf, vf, _ = fixes.arrays()
     n = len(tf)
@@ -315,7 +315,5 @@ def _gnss_buffer(fixes: SampleBuffer, vels: SampleBuffer | None, match_ns: int, 
         csig = np.where(speed > 0, ssig / speed, np.inf)
     csig = np.where(np.isnan(ssig) | np.isnan(speed), np.nan, csig)
     out = SampleBuffer(fixes.where, 9)
-    for i in range(n):
-        f, lon, lat, alt, psig = vf[i]
-        out.add(int(tf[i]), (f, lon, lat, alt, speed[i], course[i], psig, ssig[i], csig[i]))
+    out.extend(tf, np.column_stack([vf[:, :4], speed, course, vf[:, 4], ssig, csig]))
     return out
