@@ -5,12 +5,15 @@ samples, 600 GNSS fixes with their velocities) is written as a ROS 1 bag, ROS 2 
 SQLite bags, a PX4 ULog and an ArduPilot DataFlash log (the writers of
 ``tests/_robotics_logs.py``), then each is imported with :func:`vehiclemag.io.load_log`:
 
-* ``import_s``: wall time of the import, median of 3 runs (target for the bags: <= 5 s);
+* ``import_s``: wall time of the import, median of 3 runs (target for the bags: <= 5 s), and
+  ``import_cpu_s`` the process CPU time of the same runs (the machine is shared: wall time
+  includes waiting for a core, ``load_average`` says how busy it was);
 * ``tracemalloc_peak_MiB``: the peak of Python allocations during one more import (traced
   apart from the timed runs, tracing slows the reader), against the file size and the
   in-memory size of the resulting log's arrays;
-* ``rss_growth_MiB``: growth of the process's peak resident set over that import
-  (``resource.getrusage``; 0 when an earlier step already reached a higher peak).
+* ``rss_growth_MiB``: growth of the process's peak resident set over a first, untimed import
+  (``resource.getrusage``; it includes importing the reader's modules; 0 when an earlier step
+  already reached a higher peak).
 
 Run:  PYTHONPATH=src python benchmarks/bench_importers.py   (writes results_importers.json beside it)
 """
@@ -18,6 +21,7 @@ Run:  PYTHONPATH=src python benchmarks/bench_importers.py   (writes results_impo
 from __future__ import annotations
 
 import json
+import os
 import platform
 import resource
 import statistics
@@ -46,18 +50,21 @@ def _log_bytes(log) -> int:
 
 
 def _measure(path: Path) -> dict:
-    times = []
+    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    load_log(path)  # first import: the RSS growth (and the reader modules' import, once per process)
+    rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    times, cpu = [], []
     for _ in range(3):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         log = load_log(path)
         times.append(time.perf_counter() - t0)
-    rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        cpu.append(time.process_time() - c0)
     tracemalloc.start()
     log = load_log(path)
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     return {"import_s": round(statistics.median(times), 3), "import_runs_s": [round(t, 3) for t in times],
+            "import_cpu_s": round(statistics.median(cpu), 3),
             "file_MiB": round(_size(path) / 2**20, 2), "log_arrays_MiB": round(_log_bytes(log) / 2**20, 2),
             "tracemalloc_peak_MiB": round(peak / 2**20, 2), "rss_growth_MiB": round((rss1 - rss0) / 1024, 1),
             "samples": {n: len(s) for n, s in log.streams().items()}}
@@ -81,6 +88,8 @@ def main() -> dict:
         out["write_all_s"] = round(time.perf_counter() - t0, 2)
         for name, path in files.items():
             out["formats"][name] = _measure(path)
+    out["load_average_1_5_15"] = list(os.getloadavg())
+    out["cpus"] = os.cpu_count()
     out["bag_target_s"] = 5.0
     out["bags_within_target"] = all(v["import_s"] <= 5.0 for k, v in out["formats"].items() if k.startswith("rosbag"))
     return out

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import importlib
+from array import array
 
 import numpy as np
 
@@ -71,13 +72,13 @@ class SampleBuffer:
     def __init__(self, where: str, width: int):
         self.where = where
         self.width = width
-        self._t: list = []
-        self._v: list = []
+        self._t = array("q")  # 8 bytes a stamp, 8 a value: the buffer holds what the log will
+        self._v = array("d")
         self._blocks: list = []  # (t_ns (n,), values (n, width)) read as arrays
 
     def add(self, t_ns: int, values) -> None:
-        self._t.append(int(t_ns))
-        self._v.append(values)
+        self._t.append(t_ns)
+        self._v.extend(values)
 
     def extend(self, t_ns, values) -> None:
         """Append a block of samples (a reader that decodes a whole message type at once)."""
@@ -88,8 +89,8 @@ class SampleBuffer:
 
     def arrays(self):
         """(t_ns (N,) int64, values (N, width) float), sorted by time; (reordered count) too."""
-        t = np.concatenate([np.asarray(self._t, dtype=np.int64)] + [b[0] for b in self._blocks])
-        v = np.concatenate([np.asarray(self._v, dtype=float).reshape(len(self._t), self.width)]
+        t = np.concatenate([np.frombuffer(self._t, dtype=np.int64)] + [b[0] for b in self._blocks])
+        v = np.concatenate([np.frombuffer(self._v, dtype=float).reshape(len(self._t), self.width)]
                            + [b[1] for b in self._blocks])
         order = np.argsort(t, kind="stable")
         reordered = int(np.count_nonzero(order != np.arange(len(t))))
