@@ -63,15 +63,15 @@ def judge(case: Case, scores: dict) -> tuple[str, ...]:
 
 
 def _simulate(case: Case, seed: int):
-    from vehiclemag.apps.experiments._drive import simulate_log, traffic_model, trajectory
-    from vehiclemag.sensing.disturbances import CURRENT_MODELS
-    from vehiclemag.vehicle.description import resolve_vehicle
+    """The case's drive through the one drive chain: without disturbances steady 12 V loads and
+    no traffic (their constant fields fold into the hard iron); with them, traffic and the
+    default switching loads."""
+    from vehiclemag.chain import DriveChain
 
-    vehicle = resolve_vehicle(case.vehicle)
-    traj = trajectory(case.scenario, duration_s=case.duration_s, rate_hz=case.rate_hz, seed=seed)
-    if case.disturbances:
-        return simulate_log(vehicle, case.mount, traj, case.sensor, seed, traffic=traffic_model(vehicle))
-    return simulate_log(vehicle, case.mount, traj, case.sensor, seed, currents=CURRENT_MODELS["steady"])
+    chain = DriveChain(vehicle=case.vehicle, mount=case.mount, scenario=case.scenario, sensor=case.sensor,
+                       duration_s=case.duration_s, rate_hz=case.rate_hz, seed=seed,
+                       currents="default" if case.disturbances else "steady", traffic=case.disturbances)
+    return chain.run().log
 
 
 def _evaluate(case: Case, seed: int | None, calibrators) -> dict:

@@ -2,18 +2,33 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from vehiclemag.apps.commands._output import _default, add_json_flag, print_json
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, json_text, print_json
 
 
 def _format_arg(p) -> None:
     p.add_argument("--format", metavar="NAME|MAPPING.toml",
                    help="log format (default: detected): vehiclemag-parquet, sensorlogger, android-text, ios-text, "
-                        "or a mapping TOML")
+                        "rosbag, ulog, dataflash, or a mapping TOML")
+    p.add_argument("--topic", "--stream", metavar="KEY=VALUE", action="append", default=[], dest="topic",
+                   help="rosbag/ulog/dataflash: choose a topic or stream, repeatable (mag=/imu/mag, "
+                        "mag=vehicle_magnetometer, mag=calibrated, stamps=receive; docs/log-formats.md)")
+
+
+def log_options(args) -> dict:
+    """The ``--topic KEY=VALUE`` pairs as a dict (InputError for a malformed or repeated key)."""
+    from vehiclemag.errors import InputError
+
+    out = {}
+    for item in args.topic:
+        key, sep, value = item.partition("=")
+        if not sep or not key or not value or key in out:
+            raise InputError(f"--topic {item!r}: expected KEY=VALUE, each key once (e.g. --topic mag=/imu/mag)")
+        out[key] = value
+    return out
 
 
 def register(sub) -> None:
@@ -42,13 +57,14 @@ def run(args) -> int:
     from vehiclemag.estimation.calibration.registry import make_calibrator
     from vehiclemag.io.detect import load_log
 
-    log = load_log(args.log, format=args.format)
+    check_output_file(args.out, "--out", inputs=[args.log, args.format])
+    log = load_log(args.log, format=args.format, options=log_options(args))
     data = log.to_calibration_data()
     cal = make_calibrator(args.method)
     res = cal.fit(data).result_
     out = result_dict(args.method, res)
     if args.out:
-        Path(args.out).write_text(json.dumps(out, default=_default, allow_nan=False, indent=2) + "\n")
+        Path(args.out).write_text(json_text(out, indent=2) + "\n")
     if args.json:
         print_json(out)
         return 0

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+from vehiclemag.apps.commands import _args
 from vehiclemag.apps.commands._output import add_json_flag, print_json
-from vehiclemag.apps.commands.calibrate import _format_arg
+from vehiclemag.apps.commands.calibrate import _format_arg, log_options
 from vehiclemag.errors import InputError
 
 
@@ -12,7 +13,7 @@ def register(sub) -> None:
     p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
     _format_arg(p)
     p.add_argument("--methods", metavar="all|a,b", default="all", help="methods to run (default all)")
-    p.add_argument("--train-fraction", metavar="F", type=float, default=0.3,
+    p.add_argument("--train-fraction", metavar="F", type=_args.fraction, default=0.3,
                    help="share of the log (by time) to calibrate on; scored on the rest (default 0.3)")
     p.add_argument("--tilt", choices=("auto", "imu", "accelerometer", "truth", "none"), default="auto",
                    help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
@@ -32,16 +33,24 @@ def run(args) -> int:
 
     if args.details and not args.json:
         raise InputError("--details goes with --json")
+    from vehiclemag.io.autopilot_calibration import side_by_side, side_by_side_text
+
     if args.headings:
         _check_writable(args.headings)
-    log = load_log(args.log, format=args.format)
+    log = load_log(args.log, format=args.format, options=log_options(args))
     ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
     if args.headings:
         ev.save_headings(args.headings)
+    autopilot = side_by_side(log, ev)  # the autopilot's own calibration (ULog, DataFlash) beside the fits
     if args.json:
-        print_json(ev.as_dict(details=args.details))
+        out = ev.as_dict(details=args.details)
+        if autopilot:
+            out["autopilot_calibration"] = autopilot
+        print_json(out)
     else:
         print(ev.table())
+        if autopilot:
+            print(side_by_side_text(autopilot))
         if args.headings:
             print(f"wrote the scored headings to {args.headings}")
     return 0
