@@ -146,7 +146,7 @@ def test_mapping_errors_name_file_and_key(tmp_path, edit, match):
 
 @pytest.mark.parametrize("line, edit, match", [
     (3, lambda s: s.replace("0.2", "zero", 1), r"log.csv: line 3, column 'bx': 'zero' is not a number"),
-    (4, lambda s: "0.2" + s[s.index(","):], r"log.csv: line 4, column 't'.*strictly increasing"),
+    (4, lambda s: "0.2" + s[s.index(","):], r"log.csv: line 4, column 't'.*non-decreasing"),
     (2, lambda s: s.replace("2.35,48.85", "2.35,", 1), r"line 2, column\(s\) \['lat'\]: empty while"),
     (2, lambda s: s.replace("2.35,48.85", "2.35,98.5", 1), r"line 2, columns 'lon'/'lat'.*not a position"),
 ])
@@ -169,3 +169,28 @@ def test_qmc_non_numeric_count(tmp_path):
                     .replace(",-", ",x", 1))
     with pytest.raises(InputError, match=r"q.csv: line 10, column 'my': 'x"):
         load_mapped_csv(bad, QMC_TOML)
+
+
+def test_unix_epoch_and_fix_column(tmp_path):
+    """``epoch = "unix"``: the clock starts at the first row and ``t0_utc`` is its date;
+    ``[gnss] fix``: rows flagged 0 carry interpolated GNSS values and are left out."""
+    rows = ["t,bx,by,bz,ax,ay,az,lon,lat,v,cog,f"]
+    for k in range(4):
+        rows.append(f"{1729636709.0 + 0.5 * k},0.2,-0.1,0.4,0,0,-1,2.35,48.85,{36 * k},0.5,{1 - k % 2}")
+    (tmp_path / "log.csv").write_text("\n".join(rows) + "\n")
+    text = _BASE.format(tunit="s", munit="gauss").replace('unit = "s"', 'unit = "s"\nepoch = "unix"')
+    text = text.replace('course_unit = "rad"', 'course_unit = "rad"\nfix = "f"')
+    log = load_mapped_csv(tmp_path / "log.csv", _write(tmp_path, text))
+    np.testing.assert_allclose(log.mag.t_s, [0, 0.5, 1.0, 1.5])
+    assert log.metadata["t0_utc"].startswith("2024-10-22T22:38:29")
+    np.testing.assert_allclose(log.gnss.t_s, [0.0, 1.0])
+    assert log.metadata["gnss_rows_between_fixes"] == 2
+
+
+def test_t0_utc_key_dates_a_relative_clock(tmp_path):
+    text = _BASE.format(tunit="s", munit="gauss").replace('unit = "s"', 'unit = "s"\nt0_utc = "2019-02-28T02:24:00"')
+    log = load_mapped_csv(_csv(tmp_path, ["0", "0.5", "1.0", "1.5"]), _write(tmp_path, text))
+    assert log.metadata["t0_utc"] == "2019-02-28T02:24:00+00:00"
+    bad = text.replace("2019-02-28T02:24:00", "last winter")
+    with pytest.raises(InputError, match=r"\[time\] t0_utc: 'last winter' is not an ISO 8601"):
+        read_mapping(_write(tmp_path, bad, "bad.toml"))

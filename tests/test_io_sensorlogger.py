@@ -64,11 +64,11 @@ def _set_field(column, value):
 
 
 @pytest.mark.parametrize("line, column, value, match", [
-    (5, "time", "2025-06-11 20:34:29+00:00", r"line 5, column 'time'.*strictly increasing"),
+    (5, "time", "2025-06-11 20:34:28+00:00", r"line 5, column 'time'.*non-decreasing"),
     (7, "time", "yesterday", r"line 7, column 'time': 'yesterday' is not an ISO 8601"),
     (9, "speed", "abc", r"line 9, column 'speed': 'abc' is not a number"),
     (10, "acc_x", "nan", r"line 10, column 'acc_x': 'nan' is not a finite number"),
-    (11, "speedAccuracy", "-1", r"line 11, column 'speedAccuracy': negative"),
+    (11, "speedAccuracy", "-2", r"line 11, column 'speedAccuracy': negative"),
     (12, "mag_y", "", r"line 12, column\(s\) \['mag_y'\]: empty while"),
 ])
 def test_bad_cells(tmp_path, line, column, value, match):
@@ -100,3 +100,24 @@ def test_uncalibrated_magnetometer_preferred(tmp_path):
     np.testing.assert_allclose(log.mag["b_T"], np.tile([10e-6, 20e-6, 30e-6], (5, 1)))
     assert log.metadata["mag_source"].startswith("uncalibrated")
     assert {"mag_x", "mag_y", "mag_z"} <= set(log.metadata["ignored_columns"])
+
+
+def test_minus_one_is_not_available(tmp_path):
+    """Android writes -1 for a GNSS value it does not have: missing, counted, not an error."""
+    edited = copy_with(SENSORLOGGER_CSV, tmp_path / "na.csv", 11, _set_field("speedAccuracy", "-1"))
+    edited = copy_with(edited, tmp_path / "na2.csv", 12, _set_field("bearing", "-1"))
+    log = load_sensorlogger(edited)
+    assert np.isnan(log.gnss["speed_sigma_mps"][9]) and np.isnan(log.gnss["course_rad"][10])
+    assert np.isfinite(log.gnss["speed_sigma_mps"][8]) and np.isfinite(log.gnss["course_rad"][9])
+    assert log.metadata["gnss_not_available"] == {"bearing": 1, "speedAccuracy": 1}
+
+
+def test_repeated_stamps_are_spread_back(tmp_path):
+    """Rows stamped on receipt with one time: spread evenly back over the interval since the
+    previous stamp; the last row keeps the stamp."""
+    bad = copy_with(SENSORLOGGER_CSV, tmp_path / "rep.csv", 5, _set_field("time", "2025-06-11 20:34:29+00:00"))
+    log = load_sensorlogger(bad)
+    t = log.mag.t_s
+    assert np.all(np.diff(t) > 0)
+    np.testing.assert_allclose(t[1:4], [1.0, 1.5, 2.0])  # rows 3..5: 28, (29 -> 28.5), 29
+    assert log.metadata["repeated_time_rows"] == 1

@@ -6,7 +6,10 @@
 Protocol
 --------
 * **Split by time.** The log's magnetometer clock is cut at
-  ``t0 + train_fraction · (t_end - t0)``: every calibrator is fitted on the samples
+  ``t0 + train_fraction · (t_end - t0)`` of *valid* time (gaps longer than 20 sample
+  intervals, at least 1 s, do not count and are reported; :func:`.train_log.split_time`),
+  or, with a separate ``train_log``, at the junction of the two (:mod:`.train_log`):
+  every calibrator is fitted on the samples
   before the cut, every score is computed on the samples after it. Nothing derived
   from the test part (not even the gravity low-pass or the mount estimate) enters a
   fit, and nothing is scored on the data it was fitted on. Saturated magnetometer
@@ -200,6 +203,7 @@ class Evaluation:
     tilt: str
     notes: list = field(default_factory=list)
     mount_estimate: Any = None
+    train_log: bool = False
 
     def as_dict(self, *, details: bool = False) -> dict[str, Any]:
         out = {"reference": self.reference, "samples": int(self.samples),
@@ -235,7 +239,9 @@ class Evaluation:
         head = (f"{'method':<18} {'status':<8} {'RMSE°':>7} {'p95°':>7} {'max°':>7} {'hard µT':>8} "
                 f"{'soft µT':>8} {'CRLB°':>7} {'ratio':>6}")
         lines = [f"reference: {self.reference}, {self.samples} samples scored; trained on the first "
-                 f"{self.train_fraction:.0%} ({self.n_train} samples, t < {self.t_split_s:.1f} s)", head,
+                 f"{self.train_fraction:.0%} ({self.n_train} samples, t < {self.t_split_s:.1f} s)"
+                 if not self.train_log else f"reference: {self.reference}, {self.samples} samples scored; trained on "
+                 f"a separate log ({self.n_train} samples)", head,
                  "-" * len(head)]
 
         def f(v, w, p=2):
@@ -504,7 +510,7 @@ def _online_states(cal: OnlineCalibrator, data: CalibrationData, radius_T):
 def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str = "auto",
                  tilt_tau_s: float = 5.0, mount=None, min_speed_mps: float = 5.0,
                  max_course_sigma_deg: float = 3.0, max_match_s: float = 0.05,
-                 noise_sigma_T: float | None = None) -> Evaluation:
+                 noise_sigma_T: float | None = None, train_log=None) -> Evaluation:
     """Calibrate each method on the first ``train_fraction`` of ``log`` (by time), score on the rest.
 
     log : :class:`~vehiclemag.sensing.sensor_log.SensorLog` (simulated with truth, or a real log).
@@ -519,6 +525,9 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs).
     max_match_s : largest gap between a GNSS fix and the magnetometer sample scored against it.
     noise_sigma_T : magnetometer noise for the CRLB [T]; default from the metadata or the data.
+    train_log : a separate :class:`SensorLog` to calibrate on (same mount); then every method is
+        fitted on all of it and scored on all of ``log`` (:mod:`.train_log`), and
+        ``train_fraction`` is not used.
 
     Refused methods are reported with their status and reason and null metrics.
     """
@@ -531,6 +540,17 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     if tilt == "truth" and not has_truth:
         raise InputError("evaluate: tilt='truth' needs a simulated log (truth stream)")
     notes = []
+    t_cut = None
+    if train_log is not None:
+        from .train_log import join_for_training
+
+        log, t_cut, join_notes = join_for_training(train_log, log)
+        notes += join_notes
+    from vehiclemag.sensing.gnss_course import with_course_sigma
+
+    log, sigma_note = with_course_sigma(log)
+    if sigma_note:
+        notes.append(sigma_note)
 
     model_kw = {}
     if not log.metadata.get("earth_field"):
@@ -546,11 +566,21 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
         raise InputError(f"evaluate: only {len(idx_all)} unsaturated magnetometer samples")
     data = data_all.slice(keep)
     t = data.t_s
-    t_split = float(t[0] + float(train_fraction) * (t[-1] - t[0]))
+    if t_cut is not None:
+        t_split = float(t_cut)
+    else:
+        from .train_log import split_time
+
+        t_split, gaps = split_time(t, train_fraction)
+        if gaps:
+            longest = max(gaps, key=lambda g: g[1])
+            notes.append(f"{len(gaps)} gap(s) in the magnetometer clock, {sum(g[1] for g in gaps):.0f} s in all "
+                         f"(longest {longest[1]:.0f} s at t = {longest[0]:.0f} s): not counted in the split")
     train_mask = t < t_split
     test_mask = ~train_mask
     if train_mask.sum() < 10 or test_mask.sum() < 10:
-        raise InputError(f"evaluate: train_fraction {train_fraction} leaves too few samples on one side")
+        raise InputError(f"evaluate: too few samples on one side of the split at t = {t_split:.1f} s "
+                         f"({int(train_mask.sum())} training, {int(test_mask.sum())} scored)")
     train, test = data.slice(train_mask), data.slice(test_mask)
     if keep.sum() < len(keep):
         notes.append(f"{len(keep) - int(keep.sum())} saturated magnetometer samples left out")
@@ -727,7 +757,7 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     return Evaluation(reference=reference, samples=n_scored, methods=out, train_fraction=float(train_fraction),
                       t_split_s=t_split, n_train=train.n, n_test=test.n, noise_sigma_T=float(sigma),
                       noise_source=noise_source, mount_source=mount_source, tilt=tilt_desc, notes=notes,
-                      mount_estimate=mount_est)
+                      mount_estimate=mount_est, train_log=train_log is not None)
 
 
 def _rotation_crlb_var(train: CalibrationData, *, min_speed_mps=5.0, max_course_sigma_rad=np.radians(3.0),

@@ -32,6 +32,15 @@ SPEED_UNITS = {"mps": 1.0, "m/s": 1.0, "kmh": 1.0 / 3.6, "km/h": 1.0 / 3.6, "mph
 ANGLE_UNITS = {"deg": np.pi / 180.0, "rad": 1.0}
 
 
+def parse_utc(text: str, where: str) -> _dt.datetime:
+    """An ISO 8601 datetime (no zone = UTC) as an aware datetime; an InputError naming ``where``."""
+    try:
+        d = _dt.datetime.fromisoformat(str(text))
+    except ValueError:
+        raise InputError(f"{where}: {text!r} is not an ISO 8601 datetime (e.g. 2025-06-11 20:34:27+00:00)") from None
+    return d.replace(tzinfo=_dt.timezone.utc) if d.tzinfo is None else d
+
+
 def unit_factor(table: dict, unit, what: str, where: str) -> float:
     """Factor of ``unit`` in ``table``; an InputError listing the known units otherwise."""
     if not isinstance(unit, str) or unit not in table:
@@ -102,13 +111,7 @@ class TextTable:
         out = np.empty(len(self), float)
         t0 = None
         for i, s in enumerate(self.cells[name]):
-            try:
-                d = _dt.datetime.fromisoformat(s)
-            except ValueError:
-                raise InputError(f"{self.path}: line {self.lines[i]}, column {name!r}: {s!r} is not an "
-                                 "ISO 8601 datetime (e.g. 2025-06-11 20:34:27+00:00)") from None
-            if d.tzinfo is None:
-                d = d.replace(tzinfo=_dt.timezone.utc)
+            d = parse_utc(s, f"{self.path}: line {self.lines[i]}, column {name!r}")
             if t0 is None:
                 t0 = d
             out[i] = (d - t0).total_seconds()
@@ -187,14 +190,48 @@ def read_delimited(path, *, delimiter: str | None = ",", header_line: int | None
     return TextTable(path, cells, np.array(lines, dtype=int))
 
 
-def check_increasing(path, t_s, lines, column: str) -> None:
-    """Strictly increasing time, else an InputError naming the line and column."""
+def spread_repeated_times(path, t_s, lines, column: str) -> tuple[np.ndarray, int]:
+    """Time stamps with runs of equal values spread out: (times, rows re-timed).
+
+    A logger that stamps a burst of samples on *receipt* writes rows with one time and
+    different readings. The last row of such a run keeps the stamp (it arrived then);
+    the others are spread evenly back over the interval since the previous distinct stamp,
+    ``t_prev + (k + 1) · (t - t_prev) / m`` for the ``m`` rows of the run (``k = 0..m-1``).
+    A run at the start of the file takes the spacing of the next interval. A time that
+    goes *back* is still an error (:func:`check_increasing`)."""
+    t = np.asarray(t_s, float).copy()
+    n = len(t)
+    if n < 2:
+        return t, 0
+    check_increasing(path, t, lines, column, strict=False)
+    starts = np.flatnonzero(np.concatenate([[True], np.diff(t) > 0]))
+    ends = np.append(starts[1:], n)
+    moved = 0
+    for lo, hi in zip(starts, ends):
+        m = hi - lo
+        if m == 1:
+            continue
+        if lo > 0:
+            t_prev = t[lo - 1]
+        elif hi < n:
+            t_prev = t[lo] - (t[hi] - t[lo])  # first run: assume the next interval's spacing
+        else:
+            raise InputError(f"{path}: column {column!r}: every row has the same time {t[lo]!r}")
+        t[lo:hi] = t_prev + (np.arange(m) + 1) * (t[hi - 1] - t_prev) / m
+        moved += m - 1
+    return t, moved
+
+
+def check_increasing(path, t_s, lines, column: str, *, strict: bool = True) -> None:
+    """Strictly increasing time (``strict=False``: non-decreasing), else an InputError naming
+    the line and column."""
     t = np.asarray(t_s, float)
-    bad = np.flatnonzero(np.diff(t) <= 0)
+    bad = np.flatnonzero(np.diff(t) <= 0) if strict else np.flatnonzero(np.diff(t) < 0)
     if bad.size:
         i = int(bad[0]) + 1
         raise InputError(f"{path}: line {lines[i]}, column {column!r}: time {t[i]!r} is not after the previous "
-                         f"row's {t[i - 1]!r} (line {lines[i - 1]}); expected strictly increasing time")
+                         f"row's {t[i - 1]!r} (line {lines[i - 1]}); expected "
+                         f"{'strictly increasing' if strict else 'non-decreasing'} time")
 
 
 def positions_deg(path, lonlat, fix, lines, columns: str):

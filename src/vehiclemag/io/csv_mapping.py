@@ -13,6 +13,10 @@ Mapping format (every key not listed here is an error naming the key and the fil
     column = "t"
     unit = "s"                 # s, ms, us, ns, or "iso" (ISO 8601 datetime; no zone = UTC)
     # rate_hz = 50.0           # no time column: sample k is at k / rate_hz
+    # epoch = "unix"           # numeric column counted from 1970-01-01 UTC: the log's
+                               # absolute start (metadata['t0_utc']) comes from its first row
+    # t0_utc = "2024-10-22T22:32:27+00:00"   # or: the UTC time of t = 0 of a relative clock
+                               # (the date of the Earth-field model)
 
     [mag]                      # required
     columns = ["mx", "my", "mz"]
@@ -41,6 +45,8 @@ Mapping format (every key not listed here is an error naming the key and the fil
     course_sigma = "cog_acc"   # optional, in course_unit
     pos_sigma = "hacc"         # optional, m
     speed_sigma = "vacc"       # optional, in speed_unit
+    fix = "gps_fix"            # optional: 1 on rows that carry a GNSS fix, 0 on rows whose
+                               # GNSS values are interpolations between fixes (left out)
 
     [mount]                    # optional: the sensor axes' relation to the vehicle, if known
     R_body_from_phone_zyx_deg = [0.0, 0.0, 0.0]   # intrinsic z-y-x angles [deg]
@@ -58,6 +64,7 @@ streams share the row clock. ``docs/log-formats.md`` has a worked example.
 
 from __future__ import annotations
 
+import datetime as _dt
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -69,17 +76,17 @@ from vehiclemag.errors import InputError
 from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
 from ._table import (positions_deg, ACC_UNITS, ANGLE_UNITS, GYRO_UNITS, MAG_UNITS, SPEED_UNITS, TIME_UNITS,
-                     check_increasing, read_delimited, unit_factor)
+                     parse_utc, read_delimited, spread_repeated_times, unit_factor)
 
 FORMAT_NAME = "csv-mapping"
 _SECTIONS = {
     "file": {"delimiter", "header_line", "columns", "comment"},
-    "time": {"column", "unit", "rate_hz"},
+    "time": {"column", "unit", "rate_hz", "epoch", "t0_utc"},
     "mag": {"columns", "unit", "scale", "scale_unit"},
     "acc": {"columns", "unit", "convention"},
     "gyro": {"columns", "unit"},
     "gnss": {"longitude", "latitude", "altitude", "speed", "speed_unit", "course", "course_unit",
-             "course_sigma", "pos_sigma", "speed_sigma"},
+             "course_sigma", "pos_sigma", "speed_sigma", "fix"},
     "mount": {"R_body_from_phone_zyx_deg"},
     "metadata": None,  # free-form
 }
@@ -96,6 +103,8 @@ class CsvMapping:
     comment: str | None = None
     time_column: str | None = None
     time_unit: str = "s"
+    time_epoch: str | None = None
+    t0_utc: str | None = None
     rate_hz: float | None = None
     mag_columns: tuple = ()
     mag_T_per_unit: float = 1e-6
@@ -185,6 +194,13 @@ def read_mapping(path) -> CsvMapping:
         if unit != "iso":
             unit_factor(TIME_UNITS, unit, "time", w + " unit (or 'iso')")
         kw["time_unit"] = unit
+        epoch = _get(tsec, "epoch", str, w, None)
+        if epoch is not None:
+            if epoch != "unix":
+                raise InputError(f"{w}: epoch {epoch!r}, expected 'unix' (seconds, ms, ... since 1970-01-01 UTC)")
+            if unit == "iso":
+                raise InputError(f"{w}: 'epoch' goes with a numeric time unit, not 'iso'")
+            kw["time_epoch"] = epoch
     else:
         if "unit" in tsec:
             raise InputError(f"{w}: 'unit' goes with 'column', not with 'rate_hz'")
@@ -192,6 +208,11 @@ def read_mapping(path) -> CsvMapping:
         if not rate > 0:
             raise InputError(f"{w}: rate_hz must be > 0, got {rate}")
         kw["rate_hz"] = rate
+    if "t0_utc" in tsec:
+        if kw.get("time_epoch") or kw.get("time_unit") == "iso":
+            raise InputError(f"{w}: 't0_utc' is for a relative clock; this [time] is absolute already")
+        d = parse_utc(_get(tsec, "t0_utc", str, w), f"{w} t0_utc")
+        kw["t0_utc"] = d.astimezone(_dt.timezone.utc).isoformat()
 
     w = f"mapping {path}: [mag]"
     if "mag" not in doc:
@@ -229,7 +250,7 @@ def read_mapping(path) -> CsvMapping:
         g = doc["gnss"]
         names = {}
         for key in ("longitude", "latitude", "altitude", "speed", "course", "course_sigma", "pos_sigma",
-                    "speed_sigma"):
+                    "speed_sigma", "fix"):
             v = _get(g, key, str, w, None, required=key in ("longitude", "latitude"))
             if v is not None:
                 names[key] = v
@@ -270,11 +291,17 @@ def load_mapped_csv(path, mapping) -> SensorLog:
         meta["time_from_rate_hz"] = m.rate_hz
     elif m.time_unit == "iso":
         t, meta["t0_utc"] = tab.iso_times(m.time_column)
-        check_increasing(path, t, tab.lines, m.time_column)
     else:
-        raw = tab.numeric(m.time_column)
-        check_increasing(path, raw, tab.lines, m.time_column)
-        t = raw * TIME_UNITS[m.time_unit]
+        t = tab.numeric(m.time_column) * TIME_UNITS[m.time_unit]
+        if m.time_epoch == "unix":
+            meta["t0_utc"] = _dt.datetime.fromtimestamp(float(t[0]), _dt.timezone.utc).isoformat()
+            t = t - t[0]
+    if m.time_column is not None:
+        t, n_moved = spread_repeated_times(path, t, tab.lines, m.time_column)
+        if n_moved:
+            meta["repeated_time_rows"] = n_moved
+    if m.t0_utc is not None:
+        meta["t0_utc"] = m.t0_utc
     b, _ = tab.vector(m.mag_columns)
     mag = Stream("mag", {"t_s": t, "b_T": b * m.mag_T_per_unit})
 
@@ -293,22 +320,31 @@ def load_mapped_csv(path, mapping) -> SensorLog:
         lonlat, fix = tab.vector([g["longitude"], g["latitude"]], optional_rows=True)
         n = len(tab)
         lon, lat = positions_deg(path, lonlat, fix, tab.lines, f"{g['longitude']!r}/{g['latitude']!r}")
+        rows = np.ones(n, bool)  # rows that are GNSS samples
+        if "fix" in g:
+            flag = tab.numeric(g["fix"])
+            bad = ~np.isin(flag, (0.0, 1.0))
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                raise InputError(f"{path}: line {tab.lines[i]}, column {g['fix']!r}: {flag[i]!r}, expected 0 or 1")
+            rows = flag == 1.0
+            meta["gnss_rows_between_fixes"] = int((~rows).sum())
 
         def col(key, factor=1.0, nonneg=False):
             if key not in g:
                 return np.full(n, np.nan)
             v = np.where(fix, tab.numeric(g[key], allow_empty=True) * factor, np.nan)
-            if nonneg and (v < 0).any():
-                i = int(np.flatnonzero(v < 0)[0])
+            if nonneg and (v[rows] < 0).any():
+                i = int(np.flatnonzero(rows & (v < 0))[0])
                 raise InputError(f"{path}: line {tab.lines[i]}, column {g[key]!r}: negative value, expected >= 0")
             return v
 
-        gnss = Stream("gnss", {
+        gnss = Stream("gnss", {k: v[rows] for k, v in {
             "t_s": t, "fix": fix, "lon_deg": lon, "lat_deg": lat, "alt_m": col("altitude"),
             "speed_mps": col("speed", m.speed_factor, True), "course_rad": col("course", m.course_factor),
             "pos_sigma_m": col("pos_sigma", 1.0, True), "speed_sigma_mps": col("speed_sigma", m.speed_factor, True),
-            "course_sigma_rad": col("course_sigma", m.course_factor, True)})
-        meta["gnss_rows_without_fix"] = int((~fix).sum())
+            "course_sigma_rad": col("course_sigma", m.course_factor, True)}.items()})
+        meta["gnss_rows_without_fix"] = int((~fix[rows]).sum())
     consts = {}
     if m.R_body_from_phone is not None:
         consts["R_body_from_phone"] = m.R_body_from_phone

@@ -29,6 +29,13 @@ file columns                      log stream / column
                                   when the course is unknown; kept as is)
 ================================  =====================================================
 
+In the GNSS columns of the table a value of exactly ``-1`` is Android's "not available"
+and is read as missing (counted per column in ``metadata['gnss_not_available']``); any
+other negative speed or accuracy is an error. Rows with one time stamp (a burst stamped on
+receipt) are spread back over the interval since the previous stamp
+(:func:`vehiclemag.io._table.spread_repeated_times`, counted in
+``metadata['repeated_time_rows']``).
+
 Sensors tick independently, so a row may hold no sample of a sensor: a row whose
 fields of a sensor are ALL empty has no sample of it (the count is in
 ``metadata['rows_without']``); some but not all fields empty is an error. GNSS
@@ -49,7 +56,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 from vehiclemag.sensing.sensor_log import SensorLog, Stream
 
-from ._table import check_increasing, positions_deg, read_delimited
+from ._table import positions_deg, read_delimited, spread_repeated_times
 
 FORMAT_NAME = "sensorlogger"
 _T_PER_UT = 1e-6
@@ -57,6 +64,11 @@ _XYZ = ("x", "y", "z")
 _GNSS = ("longitude", "latitude", "altitude", "speed", "bearing", "horizontalAccuracy",
          "verticalAccuracy", "speedAccuracy", "bearingAccuracy")
 _USED_PREFIXES = ("mag_uncalibrated", "mag", "acc", "grav", "gyro")
+#: The value Android's Location (and so Sensor Logger) writes for "not available" in these
+#: columns; read as missing (NaN) and counted in ``metadata['gnss_not_available']``.
+_NOT_AVAILABLE = -1.0
+_SENTINEL_COLUMNS = ("speed", "bearing", "speedAccuracy", "bearingAccuracy", "horizontalAccuracy",
+                     "verticalAccuracy")
 
 
 def sniff(header_fields) -> bool:
@@ -75,10 +87,12 @@ def load_sensorlogger(path) -> SensorLog:
     tab = read_delimited(path, delimiter=",", header_line=1)
     tab.require(["time"])
     t, t0 = tab.iso_times("time")
-    check_increasing(path, t, tab.lines, "time")
+    t, n_moved = spread_repeated_times(path, t, tab.lines, "time")
     have = set(tab.columns)
     meta = {"format": FORMAT_NAME, "source_file": path.name, "t0_utc": t0, "rows": len(tab),
             "rows_without": {}}
+    if n_moved:
+        meta["repeated_time_rows"] = n_moved
 
     if set(_cols("mag_uncalibrated")) <= have:
         mag_prefix, meta["mag_source"] = "mag_uncalibrated", "uncalibrated (mag_uncalibrated_x/y/z)"
@@ -118,11 +132,18 @@ def load_sensorlogger(path) -> SensorLog:
         lonlat, fix = tab.vector(["longitude", "latitude"], optional_rows=True)
         n = len(tab)
 
+        sentinel = {}
+
         def col(name, scale=1.0):
             if name not in have:
                 return np.full(n, np.nan)
-            v = tab.numeric(name, allow_empty=True) * scale
-            return np.where(fix, v, np.nan)
+            v = tab.numeric(name, allow_empty=True)
+            if name in _SENTINEL_COLUMNS:  # Android's "not available" for these fields
+                missing = fix & (v == _NOT_AVAILABLE)
+                if missing.any():
+                    sentinel[name] = int(missing.sum())
+                v = np.where(v == _NOT_AVAILABLE, np.nan, v)
+            return np.where(fix, v * scale, np.nan)
 
         lon, lat = positions_deg(path, lonlat, fix, tab.lines, "longitude/latitude")
         gnss = Stream("gnss", {
@@ -140,6 +161,8 @@ def load_sensorlogger(path) -> SensorLog:
                 raise InputError(f"{path}: line {tab.lines[i]}, column {name!r}: negative value, "
                                  "expected >= 0")
         meta["gnss_rows_without_fix"] = int((~fix).sum())
+        if sentinel:
+            meta["gnss_not_available"] = sentinel
 
     used = {"time"} | {c for p in _USED_PREFIXES for c in _cols(p)} | set(_GNSS)
     if mag_prefix != "mag":

@@ -18,6 +18,10 @@ def register(sub) -> None:
                    help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
                         "low-pass of the specific force; auto (default) = imu when the log has a "
                         "gyroscope, else accelerometer; truth: simulated logs only")
+    p.add_argument("--train-log", metavar="TRAIN_LOG",
+                   help="calibrate every method on this log (same mount) and score on all of LOG")
+    p.add_argument("--train-format", metavar="NAME|MAPPING.toml",
+                   help="format of --train-log (default: detected)")
     p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
     add_json_flag(p)
     p.set_defaults(func=run)
@@ -29,8 +33,12 @@ def run(args) -> int:
 
     if args.details and not args.json:
         raise InputError("--details goes with --json")
+    if args.train_format and not args.train_log:
+        raise InputError("--train-format goes with --train-log")
     log = load_log(args.log, format=args.format)
-    ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
+    train = load_log(args.train_log, format=args.train_format) if args.train_log else None
+    ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt,
+                      train_log=train)
     if args.json:
         print_json(ev.as_dict(details=args.details))
     else:
