@@ -34,6 +34,7 @@ from .protocol import (REFERENCES, Protocol, Setting, earth_model_for, noise_sig
 from .result import METRIC_KEYS, Evaluation, HeadingSeries, MethodEvaluation
 from .strategies import comparison_axes, comparison_kind, strategy_for
 from .tilt import TILT_MODES, gravity_for, gravity_parts, resolve_tilt
+from .heading_fusion import fused_run
 from .train_log import join_for_training
 from .truth import truth_errors
 
@@ -75,6 +76,8 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
     run = strategy.run(cal, res, s)
     if run is None:
         return me
+    if s.protocol.heading == "gyro":
+        run = fused_run(run, s)
     kind = comparison_kind(tags, res)
     axes = comparison_axes(kind, res, s)
     me.details.update(run.details)
@@ -106,7 +109,8 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
 def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str = "auto",
                  tilt_tau_s: float = 5.0, mount=None, min_speed_mps: float = 5.0,
                  max_course_sigma_deg: float = 3.0, max_match_s: float = 0.05,
-                 noise_sigma_T: float | None = None, train_log=None) -> Evaluation:
+                 noise_sigma_T: float | None = None, train_log=None, heading: str = "field",
+                 fit_min_speed_mps: float | None = None, fit_max_course_sigma_deg: float | None = None) -> Evaluation:
     """Calibrate each method on the first ``train_fraction`` of ``log`` (by time), score on the rest.
 
     log : :class:`~vehiclemag.sensing.sensor_log.SensorLog` (simulated with truth, or a real log).
@@ -120,9 +124,14 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     tilt_tau_s : time constant of the gravity low-pass of ``tilt="accelerometer"`` [s].
     mount : ``R_body_from_phone`` (3, 3) to use; default the log's known mount or, on a
         real log, the estimate on the training part.
-    min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs).
+    min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs) and of
+        the course-aided fits.
+    fit_min_speed_mps, fit_max_course_sigma_deg : other gates for the fits only (e.g. slow
+        calibration circles scored on a drive at the reference gates).
     max_match_s : largest gap between a GNSS fix and the magnetometer sample scored against it.
     noise_sigma_T : magnetometer noise for the CRLB [T]; default from the metadata or the data.
+    heading : ``"field"`` (default: each sample's corrected field) or ``"gyro"`` (the
+        magnetometer headings fused with the gyroscope, :mod:`.heading_fusion`).
     train_log : a separate :class:`SensorLog` to calibrate on (same mount): every method is then
         fitted on all of it and scored on all of ``log`` (:mod:`.train_log`); ``train_fraction``
         is not used.
@@ -140,7 +149,9 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     cals = resolve_calibrators(methods)
     protocol = Protocol(train_fraction=train_fraction, tilt=tilt, tilt_tau_s=tilt_tau_s, mount=mount,
                         min_speed_mps=min_speed_mps, max_course_sigma_deg=max_course_sigma_deg,
-                        max_match_s=max_match_s, noise_sigma_T=noise_sigma_T)
+                        max_match_s=max_match_s, noise_sigma_T=noise_sigma_T, heading=heading,
+                        fit_min_speed_mps=fit_min_speed_mps, fit_max_course_sigma_deg=fit_max_course_sigma_deg)
+    cals = [(name, protocol.with_fit_gates(cal)) for name, cal in cals]
     notes, t_cut = [], None
     if train_log is not None:
         log, t_cut, notes = join_for_training(train_log, log)

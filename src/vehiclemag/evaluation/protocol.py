@@ -16,7 +16,13 @@ into a :class:`Setting` that every method is then scored in.
   (within ``max_match_s``); ``samples`` is then the number of gated test fixes.
 * **Mount.** Given, the log's known one (``constants["R_body_from_phone"]``), or on a real
   log estimated on the training part (:func:`vehiclemag.io.orientation.estimate_mount_orientation`).
-* **Tilt**: :mod:`.tilt`. **Noise** (for the bound): given, from the sensor spec in the log
+* **Gates.** ``min_speed_mps`` / ``max_course_sigma_deg`` gate the reference and, unless
+  ``fit_min_speed_mps`` / ``fit_max_course_sigma_deg`` are given, the course-aided fits too
+  (:meth:`Protocol.with_fit_gates`). A calibration manoeuvre at parking-lot speed needs
+  looser fit gates: the course of a 3 m/s circle is noisier per fix, but a constant heading
+  rotation averaged over a hundred fixes is still well determined.
+* **Heading**: ``"field"`` (each sample's corrected field alone) or ``"gyro"`` (fused with
+  the gyroscope, :mod:`.heading_fusion`). **Tilt**: :mod:`.tilt`. **Noise** (for the bound): given, from the sensor spec in the log
   metadata (white noise plus quantization) or estimated from the training readings.
 """
 
@@ -49,6 +55,25 @@ class Protocol:
     max_course_sigma_deg: float = 3.0
     max_match_s: float = 0.05
     noise_sigma_T: float | None = None
+    heading: str = "field"
+    #: Gates of the GNSS course in the course-aided *fits* (None: the reference gates above).
+    fit_min_speed_mps: float | None = None
+    fit_max_course_sigma_deg: float | None = None
+
+    def fit_gates(self) -> dict:
+        """``min_speed_mps`` and ``max_course_sigma_rad`` of the course-aided calibrators."""
+        v = self.min_speed_mps if self.fit_min_speed_mps is None else self.fit_min_speed_mps
+        s = self.max_course_sigma_deg if self.fit_max_course_sigma_deg is None else self.fit_max_course_sigma_deg
+        return {"min_speed_mps": float(v), "max_course_sigma_rad": float(np.radians(s))}
+
+    def with_fit_gates(self, cal):
+        """``cal``, or a clone of it with :meth:`fit_gates` when it takes course gates and
+        they differ from its own (the defaults of both are the same: 5 m/s, 3°)."""
+        params = cal.get_params()
+        gates = {k: v for k, v in self.fit_gates().items() if k in params}
+        if not gates or all(np.isclose(params[k], v) for k, v in gates.items()):
+            return cal
+        return type(cal)(**{**params, **gates})
 
     def check(self, log) -> None:
         """Raise InputError for settings this log cannot be evaluated with."""
@@ -58,6 +83,10 @@ class Protocol:
             raise InputError(f"evaluate: tilt {self.tilt!r} not in {', '.join(TILT_MODES)}")
         if self.tilt == "truth" and not has_truth(log):
             raise InputError("evaluate: tilt='truth' needs a simulated log (truth stream)")
+        if self.heading not in ("field", "gyro"):
+            raise InputError(f"evaluate: heading {self.heading!r} not in field, gyro")
+        if self.heading == "gyro" and log.gyro is None:
+            raise InputError("evaluate: heading='gyro' needs a gyroscope stream in the log")
 
 
 def has_truth(log) -> bool:

@@ -18,6 +18,17 @@ def register(sub) -> None:
                    help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
                         "low-pass of the specific force; auto (default) = imu when the log has a "
                         "gyroscope, else accelerometer; truth: simulated logs only")
+    p.add_argument("--heading", choices=("field", "gyro"), default="field",
+                   help="field (default): each sample's corrected field; gyro: fused with the gyroscope")
+    p.add_argument("--min-speed", metavar="M/S", type=float, default=5.0,
+                   help="GNSS course used as a reference (scoring and course-aided fits) from this speed (default 5)")
+    p.add_argument("--max-course-sigma", metavar="DEG", type=float, default=3.0,
+                   help="... and only with a course 1-sigma up to this (default 3; estimated from the speed when "
+                        "the log has none)")
+    p.add_argument("--fit-min-speed", metavar="M/S", type=float,
+                   help="other --min-speed for the course-aided fits only (e.g. slow calibration circles)")
+    p.add_argument("--fit-max-course-sigma", metavar="DEG", type=float,
+                   help="other --max-course-sigma for the course-aided fits only")
     p.add_argument("--train-log", metavar="TRAIN_LOG",
                    help="calibrate every method on this log (same mount) and score on all of LOG")
     p.add_argument("--train-format", metavar="NAME|MAPPING.toml",
@@ -38,7 +49,9 @@ def run(args) -> int:
     log = load_log(args.log, format=args.format)
     train = load_log(args.train_log, format=args.train_format) if args.train_log else None
     ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt,
-                      train_log=train)
+                      train_log=train, heading=args.heading, min_speed_mps=args.min_speed,
+                      max_course_sigma_deg=args.max_course_sigma, fit_min_speed_mps=args.fit_min_speed,
+                      fit_max_course_sigma_deg=args.fit_max_course_sigma)
     if args.json:
         print_json(ev.as_dict(details=args.details))
     else:

@@ -1,0 +1,145 @@
+"""Heading from the calibrated magnetometer *and* the gyroscope: a two-state Kalman filter.
+
+Why: in a car the field the magnetometer sees moves on second time scales that no
+calibration removes (other vehicles, steel in the road, the car's own currents, the sensor's
+vibration on its mount). On the car logs this was measured on, the magnetometer heading's
+change between two GNSS fixes one second apart disagreed with the integrated gyroscope by
+8° RMS while the GNSS course's change agreed with it to 1.9°. A gyroscope measures the
+heading *change* well over seconds to minutes and drifts only slowly; the magnetometer gives
+the absolute heading with short-term noise. Combining them is what a navigator does.
+
+Model (per sample ``k``, causal):
+
+* state ``(ψ, b)``: heading [rad, clockwise from north] and the bias of the heading rate
+  from the gyroscope [rad/s];
+* propagation ``ψ_{k+1} = ψ_k + (r_k - b) Δt`` with ``r = -ω_up`` (a rate about up turns the
+  heading anticlockwise), ``ω_up = -ω · ĝ`` with the per-sample gravity ``ĝ`` (down); process
+  noise ``gyro_noise_radps_rthz² Δt`` on ψ and a bias random walk;
+* measurement: the magnetometer heading ``ψ_m,k = ψ_k + v_k``. Its noise is correlated over
+  about ``correlation_s``, so each sample carries the information of ``Δt / correlation_s``
+  independent ones: ``R = σ_m² · correlation_s / Δt``. ``σ_m`` is measured as the filter
+  goes, not assumed (:func:`magnetometer_heading_noise`: the running disagreement between
+  the magnetometer's and the gyroscope's heading changes over ``correlation_s``, a memory of
+  a minute: a parking lot is quieter than a town centre); innovations beyond ``gate_sigmas`` of their predicted
+  spread are down-weighted (Huber, at most ``max_inflation`` times), so a disturbance does not
+  pull the heading; a gap in the samples longer than ``restart_gap_s`` restarts it.
+
+With a clean magnetometer ``σ_m`` is small and the filter follows it; the gyroscope then
+only smooths its noise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from vehiclemag.errors import InputError
+
+
+@dataclass(frozen=True)
+class HeadingFilterSettings:
+    """Noise figures of :func:`fuse_heading` (SI)."""
+
+    gyro_noise_radps_rthz: float = np.radians(0.02)
+    bias_walk_radps_rts: float = np.radians(0.0005)
+    bias_sigma0_radps: float = np.radians(0.5)
+    correlation_s: float = 1.0
+    gate_sigmas: float = 3.0
+    max_inflation: float = 10.0
+    restart_gap_s: float = 2.0
+    min_sigma_rad: float = np.radians(0.2)
+
+
+def heading_rate(gyro_radps, gravity_dir) -> np.ndarray:
+    """Heading rate ``-ω_up`` (N,) [rad/s] with ``ω_up = -ω · ĝ`` (ĝ down, per sample or (3,))."""
+    g = np.broadcast_to(np.asarray(gravity_dir, float), np.shape(gyro_radps))
+    return np.einsum("ij,ij->i", np.asarray(gyro_radps, float), g)
+
+
+def magnetometer_heading_noise(t_s, heading_rad, rate_radps, *, correlation_s: float = 1.0,
+                               window_s: float = 60.0) -> np.ndarray:
+    """1-sigma [rad] (N,) of the magnetometer heading's short-term noise at each sample, causal:
+    over steps of ``correlation_s`` the disagreement ``d = Δψ_m - ∫ r dt`` (two noisy ends per
+    step: ``Var d = 2 σ_m²``), its square averaged with an exponential memory of ``window_s``
+    (an expanding mean until the memory is filled; each step's square clipped at 25 times the
+    running value: one spike does not make the noise estimate, a noisy stretch does). Before the
+    first step: NaN."""
+    t = np.asarray(t_s, float)
+    n = len(t)
+    out = np.full(n, np.nan)
+    if n < 3:
+        return out
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (rate_radps[1:] + rate_radps[:-1]) * np.diff(t))])
+    tk = np.arange(t[0], t[-1], correlation_s)
+    k = np.clip(np.searchsorted(t, tk), 0, n - 1)
+    d = np.angle(np.exp(1j * (np.diff(np.asarray(heading_rad, float)[k]) - np.diff(cum[k]))))
+    ok = np.diff(t[k]) < 2 * correlation_s  # not across a gap
+    var = np.full(len(d), np.nan)
+    m, w = 0.0, 0.0
+    a = correlation_s / window_s
+    for j in range(len(d)):
+        if ok[j]:
+            x = d[j] ** 2 if w == 0 else min(d[j] ** 2, 25.0 * m)
+            w_new = min(w + 1.0, 1.0 / a)
+            m = m + (x - m) / w_new
+            w = w_new
+        var[j] = m / 2.0 if w > 0 else np.nan
+    step = np.searchsorted(t[k][1:], t, side="right") - 1  # the last step ended at or before t
+    has = step >= 0
+    out[has] = np.sqrt(var[step[has]])
+    return out
+
+
+def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
+                 settings: HeadingFilterSettings = HeadingFilterSettings()) -> np.ndarray:
+    """Filtered heading (N,) [rad, 0..2π) from magnetometer headings and heading rates (module
+    docstring); ``sigma_mag_rad`` the magnetometer heading noise, one value or (N,) (NaN where
+    unknown: the last known value, else the magnetometer is taken as it is). A gap longer than
+    ``restart_gap_s`` restarts the filter from the magnetometer (the gyroscope says nothing
+    across it)."""
+    t = np.asarray(t_s, float)
+    z = np.asarray(heading_mag_rad, float)
+    r = np.asarray(rate_radps, float)
+    n = len(t)
+    if z.shape != (n,) or r.shape != (n,):
+        raise InputError(f"heading filter: headings {z.shape} and rates {r.shape} must be ({n},)")
+    sig = np.broadcast_to(np.asarray(sigma_mag_rad, float), (n,))
+    if not np.isfinite(sig).any() or n < 2:
+        return np.mod(z, 2 * np.pi)
+    s = settings
+    sig = np.maximum(sig, s.min_sigma_rad)
+    first = int(np.flatnonzero(np.isfinite(sig))[0])
+    sig = np.where(np.arange(n) < first, sig[first], sig)
+    for k in np.flatnonzero(~np.isfinite(sig)):  # hold the last known value
+        sig[k] = sig[k - 1]
+    sm2 = sig[0] ** 2
+    out = np.empty(n)
+    x = np.array([z[0], 0.0])
+    P = np.diag([sm2, s.bias_sigma0_radps**2])
+    out[0] = z[0]
+    for k in range(1, n):
+        dt = t[k] - t[k - 1]
+        sm2 = sig[k] ** 2
+        if dt > s.restart_gap_s:
+            x[0], P[0, 0], P[0, 1], P[1, 0] = z[k], sm2, 0.0, 0.0
+            out[k] = z[k]
+            continue
+        x = np.array([x[0] + (0.5 * (r[k] + r[k - 1]) - x[1]) * dt, x[1]])
+        F = np.array([[1.0, -dt], [0.0, 1.0]])
+        P = F @ P @ F.T + np.diag([s.gyro_noise_radps_rthz**2 * dt, s.bias_walk_radps_rts**2 * dt])
+        R = sm2 * max(s.correlation_s / dt, 1.0)
+        innov = float(np.angle(np.exp(1j * (z[k] - x[0]))))
+        S = P[0, 0] + R
+        u = abs(innov) / np.sqrt(S)
+        if u > s.gate_sigmas:  # Huber: the weight falls as 1/|u| beyond the gate (at most max_inflation
+            f = min(u / s.gate_sigmas, s.max_inflation)  # times, so a filter that is off recovers)
+            R, S = R * f, P[0, 0] + R * f
+        K = P[:, 0] / S
+        x = x + K * innov
+        P = P - np.outer(K, P[0, :])
+        out[k] = x[0]
+    return np.mod(out, 2 * np.pi)
+
+
+__all__ = ["HeadingFilterSettings", "fuse_heading", "heading_rate", "magnetometer_heading_noise"]
