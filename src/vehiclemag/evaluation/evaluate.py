@@ -68,11 +68,19 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
     strategy = strategy_for(tags)
     try:
         res = strategy.fit(cal, s)
-    except (InputError, np.linalg.LinAlgError, ValueError) as err:
+    except np.linalg.LinAlgError:
+        me.reason = ("fit failed: the training readings do not determine it (singular equations: too few "
+                     "distinct samples or headings)")
+        return me
+    except (InputError, ValueError) as err:
         me.reason = f"fit failed: {err}"
         return me
     me.result = res
     me.status, me.reason = res.status, res.reason
+    if res.usable and s.mount_refused and tags.output_frame != "body_level":
+        # a sensor-frame heading needs the phone's yaw in the car; an identity guess is no estimate
+        me.status, me.reason = "refused", f"needs the mount orientation, whose estimate was refused ({s.mount_reason})"
+        return me
     run = strategy.run(cal, res, s)
     if run is None:
         return me

@@ -130,6 +130,15 @@ class Setting:
     notes: list = field(default_factory=list)
 
     @property
+    def mount_refused(self) -> bool:
+        """The mount was to be estimated and its estimate was refused (the identity stands in)."""
+        return self.mount_estimate is not None and not self.mount_estimate.usable
+
+    @property
+    def mount_reason(self) -> str:
+        return "" if self.mount_estimate is None else str(self.mount_estimate.reason)
+
+    @property
     def n_scored(self) -> int:
         return int(len(self.ref_test.rows))
 
@@ -202,8 +211,8 @@ def _mount(log, protocol: Protocol, t_split: float, notes: list):
                      f"io.orientation (z-y-x {np.round(est.zyx_deg, 1).tolist()} deg, "
                      f"yaw sigma {est.yaw_sigma_deg:.1f} deg)")
         return np.asarray(est.R_body_from_phone, float), "estimated on the training part (io.orientation)", est
-    notes.append(f"mount orientation unknown and its estimate refused ({est.reason}); "
-                 "the identity is used: magnetometer-only headings carry the unknown mount yaw")
+    notes.append(f"mount orientation unknown and its estimate refused ({est.reason}): the methods that need it "
+                 "(sensor-frame headings) are refused; the GNSS-aligned ones find the mount themselves")
     return np.eye(3), "identity (estimate refused)", est
 
 

@@ -15,6 +15,7 @@ gnss_aided                GnssAidedCalibrator         fit_gnss_affine
 gyro_aided                GyroAidedCalibrator         fit_planar_known_angles
 aligned                   GnssAlignedCalibrator       align_heading_gnss (stage 2)
 online                    OnlineCalibrator            (``update`` per sample)
+as_logged                 AsLoggedCalibrator          (identity, checked)
 ========================  ==========================  =============================
 
 Each class declares what it is (:class:`CalibratorTags`, ``tags()``); named configurations
@@ -34,11 +35,13 @@ from .gnss_aided import GnssAidedCalibrator, earth_field_level_T, fit_gnss_affin
 from .online import OnlineCalibrator
 from .gyro_aided import GyroAidedCalibrator, fit_planar_known_angles, relative_heading
 from .aligned import GnssAlignedCalibrator, align_heading_gnss, level_azimuth
+from .as_logged import AsLoggedCalibrator
 from .vertical import complete_vertical
 from .registry import DEFAULT_METHODS, make_calibrator, register, registered, resolve_calibrators
 from .checks import CalibratorCheckError, check_calibrator
 
 __all__ = [
+    "AsLoggedCalibrator",
     "AcceptanceRules", "CalibrationData", "CalibrationRefusedError", "CalibrationResult",
     "Calibrator", "CalibratorCheckError", "CalibratorTags", "DEFAULT_METHODS", "DEFAULT_RULES", "Diagnostics", "EllipseCalibrator", "EllipsoidCalibrator",
     "GnssAidedCalibrator", "GnssAlignedCalibrator", "GyroAidedCalibrator", "MagnitudeCalibrator", "OnlineCalibrator", "PaperCalibrator",

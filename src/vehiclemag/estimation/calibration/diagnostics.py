@@ -69,8 +69,15 @@ class AcceptanceRules:
         the radius is within 150..950 mGauss; with a model we can be tighter).
     max_residual_rms_flag_T : ArduPilot's fitness default is 16 mGauss (1.6 µT) on
         its own sphere residual; phone magnetometers are noisier, hence 5 µT.
+    max_residual_fraction_refuse : refuse when the residual RMS exceeds this share of the
+        field radius (the model's, else the fitted one): the readings are not an ellipse
+        (steps of an OS recalibration, a disturbed stretch), and headings from such a fit
+        are tens of degrees off whatever else it says.
     max_soft_iron_condition_refuse : ArduPilot refuses diagonals outside 0.2..5.
     max_condition_refuse : of the scaled estimation problem.
+
+    A radius about 100 or 10,000 times (or 1/100, 1/10,000 of) the model is named as a
+    likely unit error (gauss, nT or mT read as µT).
     """
 
     min_heading_coverage_refuse: float = 0.7
@@ -78,6 +85,7 @@ class AcceptanceRules:
     max_radius_error_refuse: float = 0.5
     max_radius_error_flag: float = 0.2
     max_residual_rms_flag_T: float = 5e-6
+    max_residual_fraction_refuse: float = 0.25
     max_soft_iron_condition_refuse: float = 10.0
     max_condition_refuse: float = 1e10
 
@@ -92,16 +100,24 @@ class AcceptanceRules:
         elif cov < self.min_heading_coverage_flag:
             flag.append(f"heading coverage {cov:.0%} < {self.min_heading_coverage_flag:.0%}")
         ratio = diag.radius_ratio
-        if ratio is not None:
+        if not np.isfinite(diag.field_radius_T) or diag.field_radius_T <= 0:
+            refuse.append("the fit found no ellipse through the readings (radius undefined): too few "
+                          "headings or readings that do not turn with the vehicle")
+        elif ratio is not None:
             err = abs(ratio - 1.0)
             msg = (f"fitted field radius {diag.field_radius_T * 1e6:.2f} µT vs model "
-                   f"{diag.model_radius_T * 1e6:.2f} µT ({err:.0%} off)")
+                   f"{diag.model_radius_T * 1e6:.2f} µT ({err:.0%} off{unit_hint(ratio)})")
             if not np.isfinite(err) or err > self.max_radius_error_refuse:
                 refuse.append(msg)
             elif err > self.max_radius_error_flag:
                 flag.append(msg)
+        r_ref = diag.model_radius_T if diag.model_radius_T else diag.field_radius_T
         if not np.isfinite(diag.residual_rms_T):
             refuse.append("residual is not finite")
+        elif np.isfinite(r_ref) and r_ref > 0 and diag.residual_rms_T > self.max_residual_fraction_refuse * r_ref:
+            refuse.append(f"residual RMS {diag.residual_rms_T * 1e6:.2f} µT is {diag.residual_rms_T / r_ref:.0%} of "
+                          f"the field radius (> {self.max_residual_fraction_refuse:.0%}): the readings are not "
+                          "one ellipse (calibration steps, disturbances)")
         elif diag.residual_rms_T > self.max_residual_rms_flag_T:
             flag.append(f"residual RMS {diag.residual_rms_T * 1e6:.2f} µT > "
                         f"{self.max_residual_rms_flag_T * 1e6:.2f} µT")
@@ -118,6 +134,19 @@ class AcceptanceRules:
 
 
 DEFAULT_RULES = AcceptanceRules()
+
+
+def unit_hint(ratio) -> str:
+    """``"; ..."`` naming a likely unit error when ``ratio`` (fitted / model radius) is near a
+    power of 100, else ``""``."""
+    if ratio is None or not np.isfinite(ratio) or ratio <= 0:
+        return ""
+    k = np.log10(ratio) / 2.0
+    if abs(k) < 0.75 or abs(k - round(k)) > 0.25:
+        return ""
+    f = 100.0 ** round(k)
+    return (f"; about {f:g} times the model: is the field in the unit the importer was told (gauss, mT, nT "
+            "read as µT, or counts without their scale)?")
 
 
 def diagnose_plane(corrected_plane, *, radius_T, model_radius_T, condition_number,

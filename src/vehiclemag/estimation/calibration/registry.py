@@ -14,6 +14,7 @@ from collections.abc import Callable, Mapping
 from vehiclemag.errors import InputError
 
 from .aligned import GnssAlignedCalibrator
+from .as_logged import AsLoggedCalibrator
 from .base import Calibrator
 from .ellipse2d import EllipseCalibrator
 from .ellipsoid3d import EllipsoidCalibrator
@@ -38,6 +39,9 @@ _REGISTRY: dict[str, Callable[[], Calibrator]] = {
     # the gyroscope links the sample headings (a linear fit with known angles), the GNSS course
     # fixes their offset
     "gyro_aligned": lambda: GnssAlignedCalibrator(shape="gyro"),
+    # an OS-calibrated field (Sensor Logger's Magnetometer) taken as it is, its heading offset
+    # (the phone's yaw on its mount) from the GNSS course: consistent across the OS's recalibrations
+    "os_aligned": lambda: GnssAlignedCalibrator(shape=AsLoggedCalibrator()),
     # λ = 0.9999: a memory of 10,000 samples (100 s at 100 Hz). The calibrator's default 0.998
     # (5 s) forgets the calibration loop on the first straight and scores 19° on the fixed drive.
     "online": lambda: OnlineCalibrator(forgetting=0.9999),
@@ -45,7 +49,7 @@ _REGISTRY: dict[str, Callable[[], Calibrator]] = {
 
 #: What ``methods="all"`` runs (the ellipsoid model variants are available by name).
 DEFAULT_METHODS = ("paper", "ellipse", "ellipse_algebraic", "ellipsoid", "magnitude", "gnss_aided", "gnss_aligned",
-                   "gyro_aligned", "online")
+                   "gyro_aligned", "online", "os_aligned")
 
 
 def registered() -> tuple[str, ...]:

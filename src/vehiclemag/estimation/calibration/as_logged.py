@@ -1,0 +1,78 @@
+"""The field as logged, when the log's magnetometer is already calibrated (by the phone's OS).
+
+Sensor Logger's ``Magnetometer`` is the OS-calibrated field: the OS removes the hard iron it
+has learned and recalibrates during a drive (steps of tens of µT). A fit of our own on such
+readings fits the OS's calibration history; a fixed calibration across one of its steps is
+wrong on one side of it. What stays consistent is the OS's own calibration at every moment,
+so this "calibrator" passes the readings through (identity) after checking that they are a
+calibrated field: their size against the Earth-field model and its spread (a hard iron left
+in makes ``|b|`` swing with the heading), and, where the headings driven cover the circle
+(the coverage the fits need), the centre of the horizontal field (the mean of the 10°-bin
+means, so uneven sampling does not move it) near zero. Nothing is fitted, so a partial
+turn is no reason to refuse. Its heading offset (the phone's yaw on its mount, the soft iron's
+rotation) comes from the GNSS course: ``GnssAlignedCalibrator(shape=AsLoggedCalibrator())``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .base import Calibrator, CalibratorTags
+from .data import CalibrationData
+from .diagnostics import DEFAULT_RULES, N_HEADING_BINS, AcceptanceRules, heading_coverage
+from .magnitude import level_basis, level_components
+from .result import CalibrationResult, Diagnostics
+
+
+class AsLoggedCalibrator(Calibrator):
+    """Identity calibration of an already calibrated field, refused when the readings are not one.
+
+    Parameters
+    ----------
+    max_centre_fraction : refuse when the horizontal field's centre is further than this share
+        of its radius from zero (a hard iron the log did not remove).
+    rules : AcceptanceRules (coverage, radius against the model, residual of the magnitude).
+    """
+
+    name = "as-logged"
+    _tags = CalibratorTags(geometry="3d", needs_earth_model=True)
+
+    def __init__(self, *, max_centre_fraction: float = 0.25, rules: AcceptanceRules = DEFAULT_RULES):
+        self.max_centre_fraction = max_centre_fraction
+        self.rules = rules
+
+    def _fit(self, data: CalibrationData) -> CalibrationResult:
+        name = self.name
+        if data.b_earth_total_T is None:
+            return CalibrationResult.refused(name, "needs the Earth-field model (total intensity)")
+        g = data.gravity_dir_sensor()
+        if g is None:
+            return CalibrationResult.refused(name, "needs the gravity direction (accelerometer)")
+        b = np.asarray(data.b_T, float)
+        h = level_components(b, g, level_basis(g))
+        ang = np.arctan2(h[:, 1], h[:, 0])
+        bins = np.minimum((np.mod(ang, 2 * np.pi) / (2 * np.pi) * N_HEADING_BINS).astype(int), N_HEADING_BINS - 1)
+        means = np.array([h[bins == k].mean(axis=0) for k in np.unique(bins)])
+        centre = means.mean(axis=0)
+        r_h = float(np.median(np.hypot(h[:, 0], h[:, 1])))
+        mag = np.linalg.norm(b, axis=1)
+        r = float(np.median(mag))
+        diag = Diagnostics(heading_coverage=heading_coverage(ang), residual_rms_T=float(np.sqrt(np.mean((mag - r) ** 2))),
+                           field_radius_T=r, model_radius_T=float(data.b_earth_total_T), condition_number=float("nan"),
+                           soft_iron_condition=1.0, n_samples=data.n)
+        params = {"horizontal_centre_T": centre, "horizontal_radius_T": r_h}
+        from dataclasses import replace
+
+        status, why = replace(self.rules, min_heading_coverage_refuse=0.0, min_heading_coverage_flag=0.0).judge(diag)
+        off = float(np.hypot(*centre))
+        covered = diag.heading_coverage >= self.rules.min_heading_coverage_refuse
+        if covered and r_h > 0 and off > self.max_centre_fraction * r_h:
+            msg = (f"the readings are not a calibrated field: the horizontal field's centre is {off * 1e6:.1f} µT "
+                   f"from zero ({off / r_h:.0%} of its {r_h * 1e6:.1f} µT radius > {self.max_centre_fraction:.0%})")
+            status, why = "refused", "; ".join([m for m in (why if status == "refused" else "", msg) if m])
+        if status == "refused":
+            return CalibrationResult.refused(name, why, diagnostics=diag, params=params)
+        return CalibrationResult(name, status, why, np.eye(3), np.zeros(3), params, diag)
+
+
+__all__ = ["AsLoggedCalibrator"]
