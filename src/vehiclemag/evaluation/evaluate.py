@@ -118,7 +118,8 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
                  tilt_tau_s: float = 5.0, mount=None, min_speed_mps: float = 5.0,
                  max_course_sigma_deg: float = 3.0, max_match_s: float = 0.05,
                  noise_sigma_T: float | None = None, train_log=None, heading: str = "field",
-                 fit_min_speed_mps: float | None = None, fit_max_course_sigma_deg: float | None = None) -> Evaluation:
+                 fit_min_speed_mps: float | None = None, fit_max_course_sigma_deg: float | None = None,
+                 date=None) -> Evaluation:
     """Calibrate each method on the first ``train_fraction`` of ``log`` (by time), score on the rest.
 
     log : :class:`~vehiclemag.sensing.sensor_log.SensorLog` (simulated with truth, or a real log).
@@ -138,6 +139,7 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
         calibration circles scored on a drive at the reference gates).
     max_match_s : largest gap between a GNSS fix and the magnetometer sample scored against it.
     noise_sigma_T : magnetometer noise for the CRLB [T]; default from the metadata or the data.
+    date : the Earth-field model's date when the log has no absolute time (ISO text or date).
     heading : ``"field"`` (default: each sample's corrected field) or ``"gyro"`` (the
         magnetometer headings fused with the gyroscope, :mod:`.heading_fusion`).
     train_log : a separate :class:`SensorLog` to calibrate on (same mount): every method is then
@@ -158,7 +160,8 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     protocol = Protocol(train_fraction=train_fraction, tilt=tilt, tilt_tau_s=tilt_tau_s, mount=mount,
                         min_speed_mps=min_speed_mps, max_course_sigma_deg=max_course_sigma_deg,
                         max_match_s=max_match_s, noise_sigma_T=noise_sigma_T, heading=heading,
-                        fit_min_speed_mps=fit_min_speed_mps, fit_max_course_sigma_deg=fit_max_course_sigma_deg)
+                        fit_min_speed_mps=fit_min_speed_mps, fit_max_course_sigma_deg=fit_max_course_sigma_deg,
+                        date=date)
     cals = [(name, protocol.with_fit_gates(cal)) for name, cal in cals]
     notes, t_cut = [], None
     if train_log is not None:

@@ -59,6 +59,8 @@ class Protocol:
     #: Gates of the GNSS course in the course-aided *fits* (None: the reference gates above).
     fit_min_speed_mps: float | None = None
     fit_max_course_sigma_deg: float | None = None
+    #: Date of the Earth-field model when the log has no absolute time (ISO text or date).
+    date: Any = None
 
     def fit_gates(self) -> dict:
         """``min_speed_mps`` and ``max_course_sigma_rad`` of the course-aided calibrators."""
@@ -168,10 +170,11 @@ def noise_sigma_from_readings(b_T) -> float:
     return float(np.sqrt(np.mean(mad**2) / 6.0))
 
 
-def earth_model_for(log) -> tuple[dict, str | None]:
+def earth_model_for(log, date=None) -> tuple[dict, str | None]:
     """IGRF-14 figures (``b_earth_total_T``, ``inclination_rad``, ``declination_rad``) at the
-    median GNSS fix of a log without an Earth-field model, on the date of ``metadata["t0_utc"]``
-    (else today); ({}, note) when the log has no positions."""
+    median GNSS fix of a log without an Earth-field model, on the log's own date
+    (``metadata["t0_utc"]``), else ``date`` (a ``datetime.date`` or ISO text), else today (the
+    note says so: a guess); ({}, note) when the log has no positions."""
     import datetime as dt
 
     from vehiclemag.sensing.earth_field import igrf
@@ -186,14 +189,24 @@ def earth_model_for(log) -> tuple[dict, str | None]:
     alt = np.asarray(g["alt_m"], float)[ok] if "alt_m" in g else np.zeros(int(ok.sum()))
     alt = float(np.nanmedian(alt)) if np.isfinite(alt).any() else 0.0
     t0 = log.metadata.get("t0_utc")
+    source = "the log's date"
     try:
-        date = dt.datetime.fromisoformat(str(t0)).date() if t0 else dt.date.today()
+        when = dt.datetime.fromisoformat(str(t0)).date() if t0 else None
     except ValueError:
-        date = dt.date.today()
+        when = None
+    if when is None and date is not None:
+        try:
+            when = date if isinstance(date, dt.date) else dt.date.fromisoformat(str(date)[:10])
+        except ValueError:
+            raise InputError(f"date {date!r}: expected an ISO 8601 date, e.g. 2024-10-22") from None
+        source = "the date given"
+    if when is None:
+        when, source = dt.date.today(), "today's date: the log has no absolute time, so a guess (give a date)"
+    date = when
     ef = igrf(float(np.median(lon[ok])), float(np.median(lat[ok])), alt, date)
     kw = {"b_earth_total_T": float(np.mean(ef.total_T)), "inclination_rad": float(np.mean(ef.inclination_rad)),
           "declination_rad": float(np.mean(ef.declination_rad))}
-    return kw, (f"Earth-field model: IGRF-14 at the median GNSS fix on {date} (|B| {kw['b_earth_total_T'] * 1e6:.1f} µT, "
+    return kw, (f"Earth-field model: IGRF-14 at the median GNSS fix on {date}, {source} (|B| {kw['b_earth_total_T'] * 1e6:.1f} µT, "
                 f"I {np.degrees(kw['inclination_rad']):.1f}°, D {np.degrees(kw['declination_rad']):.1f}°)")
 
 
@@ -243,7 +256,7 @@ def prepare(log, protocol: Protocol, *, t_split_s: float | None = None, notes=()
     notes = list(notes)
     model_kw = {}
     if not log.metadata.get("earth_field"):
-        model_kw, note = earth_model_for(log)
+        model_kw, note = earth_model_for(log, protocol.date)
         if note:
             notes.append(note)
     data_all = log.to_calibration_data(drop_saturated=False, use_truth_attitude=protocol.tilt == "truth",

@@ -16,6 +16,30 @@ def _format_arg(p) -> None:
                         "or a mapping TOML")
 
 
+def _date_arg(p) -> None:
+    p.add_argument("--date", metavar="YYYY-MM-DD",
+                   help="date of the Earth-field model when the log has no absolute time (default: the log's "
+                        "date, else today, said in the notes)")
+
+
+def calibration_data(log, date=None):
+    """(CalibrationData, notes) of a whole log for a fit: the Earth-field model at the log's
+    place and date (:func:`vehiclemag.evaluation.protocol.earth_model_for`) unless the log has
+    one, and a course sigma from the speed when the log has none, as ``evaluate`` does."""
+    from vehiclemag.evaluation.protocol import earth_model_for
+    from vehiclemag.sensing.gnss_course import with_course_sigma
+
+    notes, kw = [], {}
+    log, note = with_course_sigma(log)
+    if note:
+        notes.append(note)
+    if not log.metadata.get("earth_field"):
+        kw, note = earth_model_for(log, date)
+        if note:
+            notes.append(note)
+    return log.to_calibration_data(**kw), notes
+
+
 def register(sub) -> None:
     from vehiclemag.evaluation.evaluate import METHODS
 
@@ -23,19 +47,17 @@ def register(sub) -> None:
     p.add_argument("log", metavar="LOG", help="a sensor log (file or recording folder)")
     _format_arg(p)
     p.add_argument("--method", metavar="NAME", required=True, help=f"one of {', '.join(METHODS)}")
-    p.add_argument("--out", metavar="RESULT.json", help="write the result as JSON")
+    p.add_argument("--out", metavar="RESULT.json", help="write the result as JSON (for evaluate --calibration)")
+    _date_arg(p)
     add_json_flag(p)
     p.set_defaults(func=run)
 
 
 def result_dict(name: str, res) -> dict:
-    """The CLI's JSON of a CalibrationResult (µT at this edge)."""
-    usable = res.usable
-    return {"method": name, "calibrator": res.method, "status": res.status, "reason": res.reason,
-            "output_frame": res.output_frame,
-            "soft_iron_inv": np.asarray(res.soft_iron_inv).tolist() if usable else None,
-            "hard_iron_uT": (np.asarray(res.hard_iron_T) * 1e6).tolist() if usable else None,
-            "diagnostics": None if res.diagnostics is None else res.diagnostics.as_dict()}
+    """The CLI's JSON of a CalibrationResult (µT at this edge; non-finite numbers null)."""
+    from vehiclemag.estimation.calibration.fixed import result_to_dict
+
+    return result_to_dict(name, res)
 
 
 def run(args) -> int:
@@ -43,10 +65,10 @@ def run(args) -> int:
     from vehiclemag.io.detect import load_log
 
     log = load_log(args.log, format=args.format)
-    data = log.to_calibration_data()
+    data, notes = calibration_data(log, args.date)
     cal = make_calibrator(args.method)
     res = cal.fit(data).result_
-    out = result_dict(args.method, res)
+    out = dict(result_dict(args.method, res), notes=notes)
     if args.out:
         Path(args.out).write_text(json.dumps(out, default=_default, allow_nan=False, indent=2) + "\n")
     if args.json:
@@ -62,6 +84,8 @@ def run(args) -> int:
         d = res.diagnostics.as_dict()
         print("  diagnostics: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                                             for k, v in d.items() if v is not None))
+    for n in notes:
+        print(f"  note: {n}")
     if args.out:
         print(f"  wrote {args.out}")
     return 0

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from vehiclemag.apps.commands._output import add_json_flag, print_json
-from vehiclemag.apps.commands.calibrate import _format_arg
+from vehiclemag.apps.commands.calibrate import _date_arg, _format_arg
 from vehiclemag.errors import InputError
 
 
@@ -33,6 +33,10 @@ def register(sub) -> None:
                    help="calibrate every method on this log (same mount) and score on all of LOG")
     p.add_argument("--train-format", metavar="NAME|MAPPING.toml",
                    help="format of --train-log (default: detected)")
+    p.add_argument("--calibration", metavar="RESULT.json",
+                   help="score this result of 'vehiclemag calibrate --out' (as method 'calibration', beside --methods; "
+                        "--methods none for it alone)")
+    _date_arg(p)
     p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
     add_json_flag(p)
     p.set_defaults(func=run)
@@ -48,7 +52,16 @@ def run(args) -> int:
         raise InputError("--train-format goes with --train-log")
     log = load_log(args.log, format=args.format)
     train = load_log(args.train_log, format=args.train_format) if args.train_log else None
-    ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt,
+    methods = args.methods
+    if args.calibration:
+        from vehiclemag.estimation.calibration.fixed import FixedCalibrator, read_result
+        from vehiclemag.estimation.calibration.registry import resolve_calibrators
+
+        given = ("calibration", FixedCalibrator(result=read_result(args.calibration)))
+        methods = [given] + ([] if methods.strip() == "none" else resolve_calibrators(methods))
+    elif methods.strip() == "none":
+        raise InputError("--methods none goes with --calibration")
+    ev = evaluate_log(log, methods=methods, train_fraction=args.train_fraction, tilt=args.tilt, date=args.date,
                       train_log=train, heading=args.heading, min_speed_mps=args.min_speed,
                       max_course_sigma_deg=args.max_course_sigma, fit_min_speed_mps=args.fit_min_speed,
                       fit_max_course_sigma_deg=args.fit_max_course_sigma)
