@@ -10,17 +10,20 @@ the absolute heading with short-term noise. Combining them is what a navigator d
 
 Model (per sample ``k``, causal):
 
-* state ``(ψ, b)``: heading [rad, clockwise from north] and the bias of the heading rate
-  from the gyroscope [rad/s];
+* state ``(ψ, b)``: heading [rad, clockwise from north] and what is left of the bias of the
+  heading rate [rad/s] after the caller took out its estimate (the evaluation: from the GNSS
+  course on the training part). Its prior is tight on purpose: a free bias state turns the
+  slow, heading-dependent errors of a calibration into a drift (measured on the car logs:
+  5.7° with a 0.5°/s prior against 3.9° with 0.02°/s);
 * propagation ``ψ_{k+1} = ψ_k + (r_k - b) Δt`` with ``r = -ω_up`` (a rate about up turns the
   heading anticlockwise), ``ω_up = -ω · ĝ`` with the per-sample gravity ``ĝ`` (down); process
   noise ``gyro_noise_radps_rthz² Δt`` on ψ and a bias random walk;
 * measurement: the magnetometer heading ``ψ_m,k = ψ_k + v_k``. Its noise is correlated over
   about ``correlation_s``, so each sample carries the information of ``Δt / correlation_s``
-  independent ones: ``R = σ_m² · correlation_s / Δt``. ``σ_m`` is measured as the filter
-  goes, not assumed (:func:`magnetometer_heading_noise`: the running disagreement between
-  the magnetometer's and the gyroscope's heading changes over ``correlation_s``, a memory of
-  a minute: a parking lot is quieter than a town centre); innovations beyond ``gate_sigmas`` of their predicted
+  independent ones: ``R = σ_m² · correlation_s / Δt``. ``σ_m`` is given, or (``None``,
+  default) measured as the filter goes from its own innovations (their running mean square,
+  a memory of ``adaptive_window_s``, each clipped at 25 times it: a parking lot is quieter
+  than a town centre); innovations beyond ``gate_sigmas`` of their predicted
   spread are down-weighted (Huber, at most ``max_inflation`` times), so a disturbance does not
   pull the heading; a gap in the samples longer than ``restart_gap_s`` restarts it.
 
@@ -42,12 +45,13 @@ class HeadingFilterSettings:
     """Noise figures of :func:`fuse_heading` (SI)."""
 
     gyro_noise_radps_rthz: float = np.radians(0.02)
-    bias_walk_radps_rts: float = np.radians(0.0005)
-    bias_sigma0_radps: float = np.radians(0.5)
+    bias_walk_radps_rts: float = np.radians(0.0002)
+    bias_sigma0_radps: float = np.radians(0.02)
     correlation_s: float = 1.0
     gate_sigmas: float = 3.0
     max_inflation: float = 10.0
     restart_gap_s: float = 2.0
+    adaptive_window_s: float = 60.0
     min_sigma_rad: float = np.radians(0.2)
 
 
@@ -104,10 +108,14 @@ def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
     n = len(t)
     if z.shape != (n,) or r.shape != (n,):
         raise InputError(f"heading filter: headings {z.shape} and rates {r.shape} must be ({n},)")
-    sig = np.broadcast_to(np.asarray(sigma_mag_rad, float), (n,))
+    s = settings
+    adaptive = sigma_mag_rad is None
+    if adaptive:  # from the innovations as the filter goes, started at 10°
+        sigma_mag_rad = np.radians(10.0)
+    sig = np.array(np.broadcast_to(np.asarray(sigma_mag_rad, float), (n,)))
     if not np.isfinite(sig).any() or n < 2:
         return np.mod(z, 2 * np.pi)
-    s = settings
+    m2, w = float(sig[np.isfinite(sig)][0]) ** 2, 0.0
     sig = np.maximum(sig, s.min_sigma_rad)
     first = int(np.flatnonzero(np.isfinite(sig))[0])
     sig = np.where(np.arange(n) < first, sig[first], sig)
@@ -120,7 +128,7 @@ def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
     out[0] = z[0]
     for k in range(1, n):
         dt = t[k] - t[k - 1]
-        sm2 = sig[k] ** 2
+        sm2 = m2 if adaptive else sig[k] ** 2
         if dt > s.restart_gap_s:
             x[0], P[0, 0], P[0, 1], P[1, 0] = z[k], sm2, 0.0, 0.0
             out[k] = z[k]
@@ -130,6 +138,10 @@ def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
         P = F @ P @ F.T + np.diag([s.gyro_noise_radps_rthz**2 * dt, s.bias_walk_radps_rts**2 * dt])
         R = sm2 * max(s.correlation_s / dt, 1.0)
         innov = float(np.angle(np.exp(1j * (z[k] - x[0]))))
+        if adaptive:  # running mean square of the innovations, memory adaptive_window_s, clipped
+            w = min(w + dt / s.adaptive_window_s, 1.0)
+            a = dt / s.adaptive_window_s / w
+            m2 = max(m2 + a * (min(innov**2, 25.0 * m2) - m2), s.min_sigma_rad**2)
         S = P[0, 0] + R
         u = abs(innov) / np.sqrt(S)
         if u > s.gate_sigmas:  # Huber: the weight falls as 1/|u| beyond the gate (at most max_inflation
