@@ -18,6 +18,10 @@ folder next to the repository or next to its parent; a log that is absent is ski
   (first 30 % of the valid time to calibrate, the rest scored).
 * logs without a GNSS course (hand-held calibration sets) are listed as not scorable.
 
+Each log is evaluated in the configurations of :data:`CONFIGS` (tilt compensation x heading
+from the field alone or fused with the gyroscope); every configuration is reported, none is
+picked on the scores.
+
 Run: ``PYTHONPATH=src python benchmarks/bench_real.py [--methods all] [--table]``
 (writes ``benchmarks/results_real.json``; ``--table`` also prints the Markdown table of
 ``docs/real-logs.md``).
@@ -49,6 +53,13 @@ REPO = Path(__file__).resolve().parents[1]
 OUT = Path(__file__).resolve().parent / "results_real.json"
 #: The "ok with more than this" check of the issue [deg].
 OK_LIMIT_DEG = 20.0
+#: name -> evaluate_log keywords. "default" is what ``vehiclemag evaluate`` does without options.
+CONFIGS = {
+    "default": {"tilt": "auto", "heading": "field"},
+    "gyro": {"tilt": "auto", "heading": "gyro"},
+    "gyro, accelerometer tilt": {"tilt": "accelerometer", "heading": "gyro"},
+    "gyro, no tilt": {"tilt": "none", "heading": "gyro"},
+}
 
 
 def find_realdata(arg: str | None) -> Path | None:
@@ -127,33 +138,37 @@ def run_car_dashboard(folder: Path, methods, tmp: Path) -> list:
             continue
         c_csv, d_csv = _gunzip(circle, tmp), _gunzip(drive, tmp)
         mapping = _derived_mapping(toml, tmp)
-        t0 = time.perf_counter()
         train, log = load_mapped_csv(c_csv, mapping), load_mapped_csv(d_csv, mapping)
-        ev = evaluate_log(log, methods=methods, train_log=train)
-        row = {"source": "car-dashboard-imu", "log": name, "protocol": "train on the circles, score the drive",
-               **_summarise(ev), "naive_baseline": naive_baseline(c_csv, d_csv),
-               "seconds": time.perf_counter() - t0}
-        out.append(row)
+        nb = naive_baseline(c_csv, d_csv)
+        for config, kw in CONFIGS.items():
+            t0 = time.perf_counter()
+            ev = evaluate_log(log, methods=methods, train_log=train, **kw)
+            out.append({"source": "car-dashboard-imu", "log": name, "config": config,
+                        "protocol": "train on the circles, score the drive", **_summarise(ev),
+                        "naive_baseline": nb, "seconds": time.perf_counter() - t0})
     return out
 
 
 def run_sensorlogger(folder: Path, methods) -> list:
     out = []
     for csv in sorted(folder.glob("*.csv")):
-        t0 = time.perf_counter()
-        row = {"source": "sensorlogger-car-drive", "log": csv.stem, "protocol": "first 30 % of valid time / rest"}
-        try:
-            ev = evaluate_log(load_log(csv), methods=methods)
-            row.update(_summarise(ev))
-        except InputError as err:
-            row.update({"error": str(err), "methods": {}})
-        row["seconds"] = time.perf_counter() - t0
-        out.append(row)
+        log = load_log(csv)
+        for config, kw in CONFIGS.items():
+            t0 = time.perf_counter()
+            row = {"source": "sensorlogger-car-drive", "log": csv.stem, "config": config,
+                   "protocol": "first 30 % of valid time / rest"}
+            try:
+                row.update(_summarise(evaluate_log(log, methods=methods, **kw)))
+            except InputError as err:
+                row.update({"error": str(err), "methods": {}})
+            row["seconds"] = time.perf_counter() - t0
+            out.append(row)
     return out
 
 
 def ok_above_limit(rows) -> list:
-    return [f"{r['log']}:{n} ({m['heading_rmse_deg']:.1f}°)" for r in rows for n, m in r["methods"].items()
+    return [f"{r['log']} [{r['config']}]: {n} ({m['heading_rmse_deg']:.1f}°)" for r in rows
+            for n, m in r["methods"].items()
             if m["status"] == "ok" and m["heading_rmse_deg"] is not None and m["heading_rmse_deg"] > OK_LIMIT_DEG]
 
 
@@ -162,8 +177,8 @@ def markdown(result: dict) -> str:
     names = []
     for r in rows:
         names += [n for n in r["methods"] if n not in names]
-    head = "| log | scored | naive RMSE / p95 ° | " + " | ".join(names) + " |"
-    lines = [head, "|" + "---|" * (3 + len(names))]
+    head = "| log | configuration | scored | naive RMSE / p95 ° | " + " | ".join(names) + " |"
+    lines = [head, "|" + "---|" * (4 + len(names))]
 
     def cell(m):
         if m is None:
@@ -176,7 +191,7 @@ def markdown(result: dict) -> str:
     for r in rows:
         nb = r.get("naive_baseline")
         naive = f"{nb['heading_rmse_deg']:.2f} / {nb['heading_p95_deg']:.2f}" if nb else "-"
-        lines.append(f"| {r['source']}/{r['log']} | {r.get('samples', '-')} | {naive} | "
+        lines.append(f"| {r['source']}/{r['log']} | {r['config']} | {r.get('samples', '-')} | {naive} | "
                      + " | ".join(cell(r["methods"].get(n)) for n in names) + " |")
     return "\n".join(lines)
 

@@ -121,3 +121,16 @@ def test_repeated_stamps_are_spread_back(tmp_path):
     assert np.all(np.diff(t) > 0)
     np.testing.assert_allclose(t[1:4], [1.0, 1.5, 2.0])  # rows 3..5: 28, (29 -> 28.5), 29
     assert log.metadata["repeated_time_rows"] == 1
+
+
+def test_field_steps_found_in_the_field_strength():
+    """A +20 µT step of |b| is found where it is; a 5 s disturbance and turning are not steps."""
+    from vehiclemag.io.steps import field_steps
+
+    t = np.arange(0, 120, 0.5)
+    psi = 0.05 * t  # turning: the calibrated field rotates, its size does not
+    b = 45e-6 * np.column_stack([np.cos(psi), np.sin(psi), np.zeros_like(t)]) + np.array([0, 0, -20e-6])
+    b[t >= 60] *= 1.0 + 20e-6 / np.linalg.norm(b[0])
+    b[(t >= 20) & (t < 25)] *= 1.5
+    steps = field_steps(t, b)
+    assert len(steps) == 1 and abs(steps[0][0] - 60.0) <= 1.0 and steps[0][1] == pytest.approx(20e-6, rel=0.05)

@@ -61,40 +61,6 @@ def heading_rate(gyro_radps, gravity_dir) -> np.ndarray:
     return np.einsum("ij,ij->i", np.asarray(gyro_radps, float), g)
 
 
-def magnetometer_heading_noise(t_s, heading_rad, rate_radps, *, correlation_s: float = 1.0,
-                               window_s: float = 60.0) -> np.ndarray:
-    """1-sigma [rad] (N,) of the magnetometer heading's short-term noise at each sample, causal:
-    over steps of ``correlation_s`` the disagreement ``d = Δψ_m - ∫ r dt`` (two noisy ends per
-    step: ``Var d = 2 σ_m²``), its square averaged with an exponential memory of ``window_s``
-    (an expanding mean until the memory is filled; each step's square clipped at 25 times the
-    running value: one spike does not make the noise estimate, a noisy stretch does). Before the
-    first step: NaN."""
-    t = np.asarray(t_s, float)
-    n = len(t)
-    out = np.full(n, np.nan)
-    if n < 3:
-        return out
-    cum = np.concatenate([[0.0], np.cumsum(0.5 * (rate_radps[1:] + rate_radps[:-1]) * np.diff(t))])
-    tk = np.arange(t[0], t[-1], correlation_s)
-    k = np.clip(np.searchsorted(t, tk), 0, n - 1)
-    d = np.angle(np.exp(1j * (np.diff(np.asarray(heading_rad, float)[k]) - np.diff(cum[k]))))
-    ok = np.diff(t[k]) < 2 * correlation_s  # not across a gap
-    var = np.full(len(d), np.nan)
-    m, w = 0.0, 0.0
-    a = correlation_s / window_s
-    for j in range(len(d)):
-        if ok[j]:
-            x = d[j] ** 2 if w == 0 else min(d[j] ** 2, 25.0 * m)
-            w_new = min(w + 1.0, 1.0 / a)
-            m = m + (x - m) / w_new
-            w = w_new
-        var[j] = m / 2.0 if w > 0 else np.nan
-    step = np.searchsorted(t[k][1:], t, side="right") - 1  # the last step ended at or before t
-    has = step >= 0
-    out[has] = np.sqrt(var[step[has]])
-    return out
-
-
 def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
                  settings: HeadingFilterSettings = HeadingFilterSettings()) -> np.ndarray:
     """Filtered heading (N,) [rad, 0..2π) from magnetometer headings and heading rates (module
@@ -154,4 +120,4 @@ def fuse_heading(t_s, heading_mag_rad, rate_radps, sigma_mag_rad,
     return np.mod(out, 2 * np.pi)
 
 
-__all__ = ["HeadingFilterSettings", "fuse_heading", "heading_rate", "magnetometer_heading_noise"]
+__all__ = ["HeadingFilterSettings", "fuse_heading", "heading_rate"]

@@ -77,6 +77,11 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
         return me
     me.result = res
     me.status, me.reason = res.status, res.reason
+    if not res.usable and s.train_steps:
+        from vehiclemag.io.steps import describe_steps
+
+        me.reason += (f"; the OS recalibrated the field {len(s.train_steps)} times in the training part "
+                      f"({describe_steps(s.train_steps, limit=3)})")
     if res.usable and s.mount_refused and tags.output_frame != "body_level":
         # a sensor-frame heading needs the phone's yaw in the car; an identity guess is no estimate
         me.status, me.reason = "refused", f"needs the mount orientation, whose estimate was refused ({s.mount_reason})"

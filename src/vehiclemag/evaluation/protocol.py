@@ -130,6 +130,8 @@ class Setting:
     noise_source: str
     truth: TruthParameters | None
     notes: list = field(default_factory=list)
+    #: Steps of |b| in the training part of an OS-calibrated field (:func:`vehiclemag.io.steps.field_steps`).
+    train_steps: list = field(default_factory=list)
 
     @property
     def mount_refused(self) -> bool:
@@ -325,6 +327,16 @@ def prepare(log, protocol: Protocol, *, t_split_s: float | None = None, notes=()
         if sigma is None:
             sigma, noise_source = noise_sigma_from_readings(train.b_T), "estimated from the training readings"
 
+    train_steps = []
+    if "OS-calibrated" in str(log.metadata.get("mag_source", "")):
+        from vehiclemag.io.steps import describe_steps, field_steps
+
+        steps = field_steps(data.t_s, data.b_T)
+        train_steps = [st for st in steps if st[0] < t_split]
+        if steps:
+            notes.append(f"the OS-calibrated field steps {len(steps)} times by >= 10 µT (the OS recalibrating), "
+                         f"{len(train_steps)} in the training part: {describe_steps(steps)}; a fit across a step "
+                         "is wrong on one side of it, the field as logged (os_aligned) is not")
     truth = truth_parameters(log, rows, train_mask, R_bp) if truth_ok else None
     if not len(ref_test.rows):
         notes.append("no test sample can be scored")
@@ -332,4 +344,4 @@ def prepare(log, protocol: Protocol, *, t_split_s: float | None = None, notes=()
                    t_split_s=t_split, R_bp=R_bp, mount_source=mount_source, mount_estimate=mount_est, tilt=tilt,
                    tilt_description=tilt_desc, g_train=g_train, g_test=g_test, declination_rad=decl,
                    reference=reference, ref_train=ref_train, ref_test=ref_test, noise_sigma_T=float(sigma),
-                   noise_source=noise_source, truth=truth, notes=notes)
+                   noise_source=noise_source, truth=truth, notes=notes, train_steps=train_steps)
