@@ -58,6 +58,16 @@ def test_train_log_scores_all_of_the_other_log(sim_log):
     assert "separate log" in ev.table().splitlines()[0]
 
 
+def test_gyro_fused_heading_in_the_evaluation(sim_log):
+    """heading="gyro" on a simulated log (its training part has truth fixes: the fusion is kept only
+    when it beats the field there): scored, finite, and the details say which heading was used."""
+    ev = evaluate_log(sim_log, methods="ellipse", heading="gyro", tilt="truth")
+    m = ev.methods["ellipse"]
+    assert m.heading_rmse_rad is not None and np.isfinite(m.heading_rmse_rad)
+    assert m.details["heading"] in ("gyro-fused", "field (gyro not used)")
+    assert np.degrees(m.heading_rmse_rad) < 1.0
+
+
 def test_join_refuses_another_mount(sim_log):
     train = _cut(sim_log, 0.0, 20.0)
     other = SensorLog(mag=train.mag, constants={**train.constants, "R_body_from_phone": -np.eye(3)})

@@ -5,9 +5,15 @@ which the field in a car is disturbed (:mod:`vehiclemag.estimation.heading_filte
 filter runs forward through the whole log like a phone would (causal: a test sample never
 reaches a training heading), with the magnetometer noise measured as it goes; the bias of
 the gyroscope's rate about the vertical comes from the GNSS course of the training part
-(:func:`vehiclemag.estimation.tilt.up_rate_bias`). The CRLB of a method stays that of the magnetometer-only heading, so
+(:func:`vehiclemag.estimation.tilt.up_rate_bias`), and what is left of it starts with the
+standard error of that estimate; where the training part has no GNSS course fast enough to
+estimate it (slow circles), the gyroscope's bias is taken as small (0.02°/s: a navigation-grade
+IMU; a phone's gyroscope needs that estimate). The CRLB of a method stays that of the magnetometer-only heading, so
 a fused heading can score below it (a ratio under 1): the gyroscope is information the bound
-does not include.
+does not include. A gyroscope that disagrees with the GNSS course's heading changes on the
+training part (more than 6° RMS per second) is not used, nor a fusion that scores worse than the
+field alone against the training part's own reference fixes (at least 10): the method keeps its
+field headings, and its details say why.
 """
 
 from __future__ import annotations
@@ -16,17 +22,44 @@ from dataclasses import replace
 
 import numpy as np
 
-from vehiclemag.estimation.heading_filter import fuse_heading, heading_rate
+from vehiclemag.estimation.heading_filter import HeadingFilterSettings, fuse_heading, heading_rate
 from vehiclemag.estimation.tilt import up_rate_bias
 
 from .protocol import Setting
 from .strategies import Run
 
 HEADING_MODES = ("field", "gyro")
+#: Largest RMS disagreement [rad] between the gyroscope's and the GNSS course's heading change
+#: over 1 s steps on the training part for the gyroscope to be used (the car logs: 1.9-3.2°; a
+#: gyroscope of the wrong sign, axis or clock gives several times more).
+MAX_GYRO_COURSE_RMS_RAD = np.radians(6.0)
+
+
+def gyro_course_check(train, rate_radps, *, min_speed_mps: float = 5.0, step_s: float = 1.0):
+    """(RMS [rad] of Δcourse − ∫ r dt over ``step_s`` steps at ``min_speed_mps`` or more on the
+    training part, number of steps); (nan, n) with fewer than 10 steps."""
+    if train.course_rad is None or train.speed_mps is None:
+        return float("nan"), 0
+    t = train.t_s
+    ok = np.isfinite(train.course_rad) & np.isfinite(train.speed_mps)
+    if ok.sum() < 3:
+        return float("nan"), 0
+    tk = np.arange(t[0], t[-1], step_s)
+    cu = np.interp(tk, t[ok], np.unwrap(train.course_rad[ok]))
+    sp = np.interp(tk, t[ok], train.speed_mps[ok])
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (rate_radps[1:] + rate_radps[:-1]) * np.diff(t))])
+    k = np.searchsorted(t, tk).clip(0, len(t) - 1)
+    use = (sp[1:] >= min_speed_mps) & (sp[:-1] >= min_speed_mps) & (np.diff(t[k]) < 2 * step_s)
+    r = (np.diff(cu) - np.diff(np.interp(tk, t, cum)))[use]
+    if r.size < 10:
+        return float("nan"), int(r.size)
+    return float(np.sqrt(np.mean(np.angle(np.exp(1j * r)) ** 2))), int(r.size)
 
 
 def fused_run(run: Run, s: Setting) -> Run:
-    """``run`` with its headings on both parts replaced by the gyro-fused ones."""
+    """``run`` with its headings on both parts replaced by the gyro-fused ones, or unchanged (with
+    the reason in its details) when the gyroscope disagrees with the GNSS course on the training
+    part (:func:`gyro_course_check`)."""
     data = s.data
     if s.g_train is not None and s.g_test is not None:
         g = np.concatenate([s.g_train, s.g_test])
@@ -38,12 +71,32 @@ def fused_run(run: Run, s: Setting) -> Run:
     n_train = s.train.n
     tr = s.train
     g_tr = np.broadcast_to(g, (data.n, 3))[:n_train]
-    b_up, _, n_steps = up_rate_bias(tr.t_s, tr.gyro_radps, g_tr, tr.course_rad, tr.speed_mps)
+    b_up, b_se, n_steps = up_rate_bias(tr.t_s, tr.gyro_radps, g_tr, tr.course_rad, tr.speed_mps)
     rate = heading_rate(data.gyro_radps, g) + b_up  # r = -ω_up, with ω_up's bias taken out
+    rms, n_check = gyro_course_check(tr, rate[:n_train], min_speed_mps=s.protocol.min_speed_mps)
+    if np.isfinite(rms) and rms > MAX_GYRO_COURSE_RMS_RAD:
+        return replace(run, details=dict(run.details, heading="field (gyro not used)", gyro_not_used=(
+            f"the gyroscope's heading change disagrees with the GNSS course's by {np.degrees(rms):.1f}° RMS over "
+            f"{n_check} one-second steps of the training part (> {np.degrees(MAX_GYRO_COURSE_RMS_RAD):.0f}°): "
+            "another axis, sign or clock, or the phone moving in its mount")))
     psi = np.concatenate([run.heading_train_rad, run.heading_test_rad])
-    fused = fuse_heading(data.t_s, psi, rate, None)
+    settings = HeadingFilterSettings()
+    if np.isfinite(b_se):  # the bias left after the GNSS estimate: as uncertain as that estimate
+        settings = replace(settings, bias_sigma0_radps=max(float(b_se), settings.bias_sigma0_radps))
+    fused = fuse_heading(data.t_s, psi, rate, None, settings)
+    rows, ref = s.ref_train.rows, s.ref_train.heading_rad
+    if len(rows) >= 10:  # scored against the training part's own reference: keep the better
+        def train_rms(h):
+            return float(np.sqrt(np.mean(np.angle(np.exp(1j * (h[rows] - ref))) ** 2)))
+
+        e_field, e_fused = train_rms(run.heading_train_rad), train_rms(fused[:n_train])
+        if e_fused > e_field:
+            return replace(run, details=dict(run.details, heading="field (gyro not used)", gyro_not_used=(
+                f"on the training part's {len(rows)} reference fixes the fused heading is worse than the field's "
+                f"({np.degrees(e_fused):.1f}° against {np.degrees(e_field):.1f}° RMS)")))
     details = dict(run.details, heading="gyro-fused", heading_rate_bias_deg_s=float(np.degrees(b_up)),
-                   heading_rate_bias_steps=int(n_steps))
+                   heading_rate_bias_steps=int(n_steps), gyro_course_rms_deg=float(np.degrees(rms))
+                   if np.isfinite(rms) else None, gyro_course_steps=n_check)
     return replace(run, heading_train_rad=fused[:n_train], heading_test_rad=fused[n_train:], details=details)
 
 
