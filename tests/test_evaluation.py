@@ -137,7 +137,8 @@ def test_noise_from_readings(level_log):
 def test_real_log_gnss_course_reference():
     """The shared Sensor Logger excerpt (1 Hz, 420 s, OS-calibrated field): it runs and scores
     against the GNSS course; no accuracy gate. With 30 % for training (123 s, 58 % heading
-    coverage) every method refuses; with 60 % some fit and are scored."""
+    coverage) every sensor-frame fit refuses (os_aligned, the OS's field as logged, scores); with
+    60 % some fit and are scored."""
     log = load_log(SENSORLOGGER_CSV)
     ev = evaluate_log(log)
     d = ev.as_dict()
@@ -154,7 +155,8 @@ def test_real_log_gnss_course_reference():
         if h is None:
             assert m.heading_rmse_rad is None, name
             continue
-        assert h.causal and h.test.sum() == d["samples"] and (~h.test).sum() > 0
+        assert h.causal == (name == "online"), name
+        assert h.test.sum() == d["samples"] and (~h.test).sum() > 0
         assert (h.t_s[h.test] >= ev.t_split_s).all() and (h.t_s[~h.test] < ev.t_split_s).all()
     ev6 = evaluate_log(log, train_fraction=0.6)
     scored = {n: m for n, m in ev6.methods.items() if m.heading_rmse_rad is not None}

@@ -55,4 +55,6 @@ def test_same_scores_as_parquet(kind, drive, tmp_path):
             else:
                 assert g[key] == v, (name, key)
         usable += w["heading_rmse_deg"] is not None
-    assert usable >= 4
+    # the bags' 100 s drive holds 29 fixes for the mount estimate (30 needed): the methods that need
+    # it refuse alike on both logs; the GNSS-aided ones score
+    assert usable >= 2

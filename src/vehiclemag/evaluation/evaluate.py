@@ -26,6 +26,7 @@ from vehiclemag.estimation.calibration.registry import (DEFAULT_METHODS, make_ca
                                                         resolve_calibrators, resolve_methods)
 from vehiclemag.estimation.calibration.vertical import complete_vertical
 from vehiclemag.frames import wrap_pi
+from vehiclemag.sensing.gnss_course import with_course_sigma
 
 from .bounds import BoundInputs, heading_bound
 from .protocol import (REFERENCES, Protocol, Setting, earth_model_for, noise_sigma_from_metadata,
@@ -33,6 +34,8 @@ from .protocol import (REFERENCES, Protocol, Setting, earth_model_for, noise_sig
 from .result import METRIC_KEYS, Evaluation, HeadingSeries, MethodEvaluation
 from .strategies import comparison_axes, comparison_kind, strategy_for
 from .tilt import TILT_MODES, gravity_for, gravity_parts, resolve_tilt
+from .heading_fusion import fused_run
+from .train_log import join_for_training
 from .truth import truth_errors
 
 #: Every method name :func:`evaluate_log` knows (the registry at import; see
@@ -65,14 +68,29 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
     strategy = strategy_for(tags)
     try:
         res = strategy.fit(cal, s)
-    except (InputError, np.linalg.LinAlgError, ValueError) as err:
+    except np.linalg.LinAlgError:
+        me.reason = ("fit failed: the training readings do not determine it (singular equations: too few "
+                     "distinct samples or headings)")
+        return me
+    except (InputError, ValueError) as err:
         me.reason = f"fit failed: {err}"
         return me
     me.result = res
     me.status, me.reason = res.status, res.reason
+    if not res.usable and s.train_steps:
+        from vehiclemag.io.steps import describe_steps
+
+        me.reason += (f"; the OS recalibrated the field {len(s.train_steps)} times in the training part "
+                      f"({describe_steps(s.train_steps, limit=3)})")
+    if res.usable and s.mount_refused and tags.output_frame != "body_level":
+        # a sensor-frame heading needs the phone's yaw in the car; an identity guess is no estimate
+        me.status, me.reason = "refused", f"needs the mount orientation, whose estimate was refused ({s.mount_reason})"
+        return me
     run = strategy.run(cal, res, s)
     if run is None:
         return me
+    if s.protocol.heading == "gyro":
+        run = fused_run(run, s)
     kind = comparison_kind(tags, res)
     axes = comparison_axes(kind, res, s)
     me.details.update(run.details)
@@ -104,7 +122,9 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
 def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str = "auto",
                  tilt_tau_s: float = 5.0, mount=None, min_speed_mps: float = 5.0,
                  max_course_sigma_deg: float = 3.0, max_match_s: float = 0.05,
-                 noise_sigma_T: float | None = None) -> Evaluation:
+                 noise_sigma_T: float | None = None, train_log=None, heading: str = "field",
+                 fit_min_speed_mps: float | None = None, fit_max_course_sigma_deg: float | None = None,
+                 date=None) -> Evaluation:
     """Calibrate each method on the first ``train_fraction`` of ``log`` (by time), score on the rest.
 
     log : :class:`~vehiclemag.sensing.sensor_log.SensorLog` (simulated with truth, or a real log).
@@ -118,9 +138,21 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     tilt_tau_s : time constant of the gravity low-pass of ``tilt="accelerometer"`` [s].
     mount : ``R_body_from_phone`` (3, 3) to use; default the log's known mount or, on a
         real log, the estimate on the training part.
-    min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs).
+    min_speed_mps, max_course_sigma_deg : gates of the GNSS-course reference (real logs) and of
+        the course-aided fits.
+    fit_min_speed_mps, fit_max_course_sigma_deg : other gates for the fits only (e.g. slow
+        calibration circles scored on a drive at the reference gates).
     max_match_s : largest gap between a GNSS fix and the magnetometer sample scored against it.
     noise_sigma_T : magnetometer noise for the CRLB [T]; default from the metadata or the data.
+    date : the Earth-field model's date when the log has no absolute time (ISO text or date).
+    heading : ``"field"`` (default: each sample's corrected field) or ``"gyro"`` (the
+        magnetometer headings fused with the gyroscope, :mod:`.heading_fusion`).
+    train_log : a separate :class:`SensorLog` to calibrate on (same mount): every method is then
+        fitted on all of it and scored on all of ``log`` (:mod:`.train_log`); ``train_fraction``
+        is not used.
+
+    A log with a GNSS course but no course sigma gets one estimated from the speed
+    (:func:`vehiclemag.sensing.gnss_course.with_course_sigma`, said in the notes).
 
     Each method's :attr:`MethodEvaluation.headings` holds the per-sample headings it was
     scored on (:meth:`Evaluation.headings_table` for all of them).
@@ -132,13 +164,22 @@ def evaluate_log(log, methods="all", train_fraction: float = 0.3, *, tilt: str =
     cals = resolve_calibrators(methods)
     protocol = Protocol(train_fraction=train_fraction, tilt=tilt, tilt_tau_s=tilt_tau_s, mount=mount,
                         min_speed_mps=min_speed_mps, max_course_sigma_deg=max_course_sigma_deg,
-                        max_match_s=max_match_s, noise_sigma_T=noise_sigma_T)
-    s = prepare(log, protocol)
+                        max_match_s=max_match_s, noise_sigma_T=noise_sigma_T, heading=heading,
+                        fit_min_speed_mps=fit_min_speed_mps, fit_max_course_sigma_deg=fit_max_course_sigma_deg,
+                        date=date)
+    cals = [(name, protocol.with_fit_gates(cal)) for name, cal in cals]
+    notes, t_cut = [], None
+    if train_log is not None:
+        log, t_cut, notes = join_for_training(train_log, log)
+    log, sigma_note = with_course_sigma(log)
+    if sigma_note:
+        notes.append(sigma_note)
+    s = prepare(log, protocol, t_split_s=t_cut, notes=notes)
     out = {name: evaluate_method(name, cal, s) for name, cal in cals}
     return Evaluation(reference=s.reference, samples=s.n_scored, methods=out, train_fraction=float(train_fraction),
                       t_split_s=s.t_split_s, n_train=s.train.n, n_test=s.test.n, noise_sigma_T=s.noise_sigma_T,
                       noise_source=s.noise_source, mount_source=s.mount_source, tilt=s.tilt_description,
-                      notes=s.notes, mount_estimate=s.mount_estimate)
+                      notes=s.notes, mount_estimate=s.mount_estimate, train_log=train_log is not None)
 
 
 __all__ = ["DEFAULT_METHODS", "Evaluation", "HeadingSeries", "METHODS", "METRIC_KEYS", "MethodEvaluation",

@@ -2,8 +2,10 @@
 mount, gravity and noise the scores use. :func:`prepare` turns a log and a :class:`Protocol`
 into a :class:`Setting` that every method is then scored in.
 
-* **Split by time.** The magnetometer clock is cut at ``t0 + train_fraction · (t_end - t0)``:
-  every calibrator is fitted on the samples before the cut (a causal one runs over the whole
+* **Split by time.** The magnetometer clock is cut where ``train_fraction`` of its *valid*
+  time has passed (gaps longer than 20 sample intervals, at least 1 s, count as no time and
+  are reported; :func:`.train_log.split_time`), or, with a separate training log, at the
+  junction of the two (:func:`.train_log.join_for_training`): every calibrator is fitted on the samples before the cut (a causal one runs over the whole
   log, see :mod:`.strategies`), every score is computed on the samples after it. Nothing
   derived from the test part (not even the gravity low-pass or the mount estimate) enters a
   fit. Saturated magnetometer samples are left out of both parts.
@@ -14,7 +16,13 @@ into a :class:`Setting` that every method is then scored in.
   (within ``max_match_s``); ``samples`` is then the number of gated test fixes.
 * **Mount.** Given, the log's known one (``constants["R_body_from_phone"]``), or on a real
   log estimated on the training part (:func:`vehiclemag.io.orientation.estimate_mount_orientation`).
-* **Tilt**: :mod:`.tilt`. **Noise** (for the bound): given, from the sensor spec in the log
+* **Gates.** ``min_speed_mps`` / ``max_course_sigma_deg`` gate the reference and, unless
+  ``fit_min_speed_mps`` / ``fit_max_course_sigma_deg`` are given, the course-aided fits too
+  (:meth:`Protocol.with_fit_gates`). A calibration manoeuvre at parking-lot speed needs
+  looser fit gates: the course of a 3 m/s circle is noisier per fix, but a constant heading
+  rotation averaged over a hundred fixes is still well determined.
+* **Heading**: ``"field"`` (each sample's corrected field alone) or ``"gyro"`` (fused with
+  the gyroscope, :mod:`.heading_fusion`). **Tilt**: :mod:`.tilt`. **Noise** (for the bound): given, from the sensor spec in the log
   metadata (white noise plus quantization) or estimated from the training readings.
 """
 
@@ -47,6 +55,27 @@ class Protocol:
     max_course_sigma_deg: float = 3.0
     max_match_s: float = 0.05
     noise_sigma_T: float | None = None
+    heading: str = "field"
+    #: Gates of the GNSS course in the course-aided *fits* (None: the reference gates above).
+    fit_min_speed_mps: float | None = None
+    fit_max_course_sigma_deg: float | None = None
+    #: Date of the Earth-field model when the log has no absolute time (ISO text or date).
+    date: Any = None
+
+    def fit_gates(self) -> dict:
+        """``min_speed_mps`` and ``max_course_sigma_rad`` of the course-aided calibrators."""
+        v = self.min_speed_mps if self.fit_min_speed_mps is None else self.fit_min_speed_mps
+        s = self.max_course_sigma_deg if self.fit_max_course_sigma_deg is None else self.fit_max_course_sigma_deg
+        return {"min_speed_mps": float(v), "max_course_sigma_rad": float(np.radians(s))}
+
+    def with_fit_gates(self, cal):
+        """``cal``, or a clone of it with :meth:`fit_gates` when it takes course gates and
+        they differ from its own (the defaults of both are the same: 5 m/s, 3°)."""
+        params = cal.get_params()
+        gates = {k: v for k, v in self.fit_gates().items() if k in params}
+        if not gates or all(np.isclose(params[k], v) for k, v in gates.items()):
+            return cal
+        return type(cal)(**{**params, **gates})
 
     def check(self, log) -> None:
         """Raise InputError for settings this log cannot be evaluated with."""
@@ -56,6 +85,10 @@ class Protocol:
             raise InputError(f"evaluate: tilt {self.tilt!r} not in {', '.join(TILT_MODES)}")
         if self.tilt == "truth" and not has_truth(log):
             raise InputError("evaluate: tilt='truth' needs a simulated log (truth stream)")
+        if self.heading not in ("field", "gyro"):
+            raise InputError(f"evaluate: heading {self.heading!r} not in field, gyro")
+        if self.heading == "gyro" and log.gyro is None:
+            raise InputError("evaluate: heading='gyro' needs a gyroscope stream in the log")
 
 
 def has_truth(log) -> bool:
@@ -97,6 +130,17 @@ class Setting:
     noise_source: str
     truth: TruthParameters | None
     notes: list = field(default_factory=list)
+    #: Steps of |b| in the training part of an OS-calibrated field (:func:`vehiclemag.io.steps.field_steps`).
+    train_steps: list = field(default_factory=list)
+
+    @property
+    def mount_refused(self) -> bool:
+        """The mount was to be estimated and its estimate was refused (the identity stands in)."""
+        return self.mount_estimate is not None and not self.mount_estimate.usable
+
+    @property
+    def mount_reason(self) -> str:
+        return "" if self.mount_estimate is None else str(self.mount_estimate.reason)
 
     @property
     def n_scored(self) -> int:
@@ -128,10 +172,11 @@ def noise_sigma_from_readings(b_T) -> float:
     return float(np.sqrt(np.mean(mad**2) / 6.0))
 
 
-def earth_model_for(log) -> tuple[dict, str | None]:
+def earth_model_for(log, date=None) -> tuple[dict, str | None]:
     """IGRF-14 figures (``b_earth_total_T``, ``inclination_rad``, ``declination_rad``) at the
-    median GNSS fix of a log without an Earth-field model, on the date of ``metadata["t0_utc"]``
-    (else today); ({}, note) when the log has no positions."""
+    median GNSS fix of a log without an Earth-field model, on the log's own date
+    (``metadata["t0_utc"]``), else ``date`` (a ``datetime.date`` or ISO text), else today (the
+    note says so: a guess); ({}, note) when the log has no positions."""
     import datetime as dt
 
     from vehiclemag.sensing.earth_field import igrf
@@ -146,14 +191,24 @@ def earth_model_for(log) -> tuple[dict, str | None]:
     alt = np.asarray(g["alt_m"], float)[ok] if "alt_m" in g else np.zeros(int(ok.sum()))
     alt = float(np.nanmedian(alt)) if np.isfinite(alt).any() else 0.0
     t0 = log.metadata.get("t0_utc")
+    source = "the log's date"
     try:
-        date = dt.datetime.fromisoformat(str(t0)).date() if t0 else dt.date.today()
+        when = dt.datetime.fromisoformat(str(t0)).date() if t0 else None
     except ValueError:
-        date = dt.date.today()
+        when = None
+    if when is None and date is not None:
+        try:
+            when = date if isinstance(date, dt.date) else dt.date.fromisoformat(str(date)[:10])
+        except ValueError:
+            raise InputError(f"date {date!r}: expected an ISO 8601 date, e.g. 2024-10-22") from None
+        source = "the date given"
+    if when is None:
+        when, source = dt.date.today(), "today's date: the log has no absolute time, so a guess (give a date)"
+    date = when
     ef = igrf(float(np.median(lon[ok])), float(np.median(lat[ok])), alt, date)
     kw = {"b_earth_total_T": float(np.mean(ef.total_T)), "inclination_rad": float(np.mean(ef.inclination_rad)),
           "declination_rad": float(np.mean(ef.declination_rad))}
-    return kw, (f"Earth-field model: IGRF-14 at the median GNSS fix on {date} (|B| {kw['b_earth_total_T'] * 1e6:.1f} µT, "
+    return kw, (f"Earth-field model: IGRF-14 at the median GNSS fix on {date}, {source} (|B| {kw['b_earth_total_T'] * 1e6:.1f} µT, "
                 f"I {np.degrees(kw['inclination_rad']):.1f}°, D {np.degrees(kw['declination_rad']):.1f}°)")
 
 
@@ -171,8 +226,8 @@ def _mount(log, protocol: Protocol, t_split: float, notes: list):
                      f"io.orientation (z-y-x {np.round(est.zyx_deg, 1).tolist()} deg, "
                      f"yaw sigma {est.yaw_sigma_deg:.1f} deg)")
         return np.asarray(est.R_body_from_phone, float), "estimated on the training part (io.orientation)", est
-    notes.append(f"mount orientation unknown and its estimate refused ({est.reason}); "
-                 "the identity is used: magnetometer-only headings carry the unknown mount yaw")
+    notes.append(f"mount orientation unknown and its estimate refused ({est.reason}): the methods that need it "
+                 "(sensor-frame headings) are refused; the GNSS-aligned ones find the mount themselves")
     return np.eye(3), "identity (estimate refused)", est
 
 
@@ -192,14 +247,18 @@ def _gnss_reference(log, part: CalibrationData, protocol: Protocol, in_part) -> 
     return PartReference(nearest[ok], np.asarray(g["course_rad"], float)[ok]), int(ok.sum())
 
 
-def prepare(log, protocol: Protocol) -> Setting:
-    """Split ``log``, find its mount, gravity, reference, noise and truth (module docstring)."""
+def prepare(log, protocol: Protocol, *, t_split_s: float | None = None, notes=()) -> Setting:
+    """Split ``log``, find its mount, gravity, reference, noise and truth (module docstring).
+    ``t_split_s``: cut there instead of by ``train_fraction`` (a joined training log);
+    ``notes``: to start the setting's notes with."""
+    from .train_log import split_time
+
     protocol.check(log)
     truth_ok = has_truth(log)
-    notes = []
+    notes = list(notes)
     model_kw = {}
     if not log.metadata.get("earth_field"):
-        model_kw, note = earth_model_for(log)
+        model_kw, note = earth_model_for(log, protocol.date)
         if note:
             notes.append(note)
     data_all = log.to_calibration_data(drop_saturated=False, use_truth_attitude=protocol.tilt == "truth",
@@ -212,10 +271,18 @@ def prepare(log, protocol: Protocol) -> Setting:
         raise InputError(f"evaluate: only {len(rows)} unsaturated magnetometer samples")
     data = data_all.slice(keep)
     t = data.t_s
-    t_split = float(t[0] + float(protocol.train_fraction) * (t[-1] - t[0]))
+    if t_split_s is not None:
+        t_split = float(t_split_s)
+    else:
+        t_split, gaps = split_time(t, protocol.train_fraction)
+        if gaps:
+            longest = max(gaps, key=lambda g: g[1])
+            notes.append(f"{len(gaps)} gap(s) in the magnetometer clock, {sum(g[1] for g in gaps):.0f} s in all "
+                         f"(longest {longest[1]:.0f} s at t = {longest[0]:.0f} s): not counted in the split")
     train_mask = t < t_split
     if train_mask.sum() < 10 or (~train_mask).sum() < 10:
-        raise InputError(f"evaluate: train_fraction {protocol.train_fraction} leaves too few samples on one side")
+        raise InputError(f"evaluate: too few samples on one side of the split at t = {t_split:.1f} s "
+                         f"({int(train_mask.sum())} training, {int((~train_mask).sum())} scored)")
     train, test = data.slice(train_mask), data.slice(~train_mask)
     if keep.sum() < len(keep):
         notes.append(f"{len(keep) - int(keep.sum())} saturated magnetometer samples left out")
@@ -260,6 +327,16 @@ def prepare(log, protocol: Protocol) -> Setting:
         if sigma is None:
             sigma, noise_source = noise_sigma_from_readings(train.b_T), "estimated from the training readings"
 
+    train_steps = []
+    if "OS-calibrated" in str(log.metadata.get("mag_source", "")):
+        from vehiclemag.io.steps import describe_steps, field_steps
+
+        steps = field_steps(data.t_s, data.b_T)
+        train_steps = [st for st in steps if st[0] < t_split]
+        if steps:
+            notes.append(f"the OS-calibrated field steps {len(steps)} times by >= 10 µT (the OS recalibrating), "
+                         f"{len(train_steps)} in the training part: {describe_steps(steps)}; a fit across a step "
+                         "is wrong on one side of it, the field as logged (os_aligned) is not")
     truth = truth_parameters(log, rows, train_mask, R_bp) if truth_ok else None
     if not len(ref_test.rows):
         notes.append("no test sample can be scored")
@@ -267,4 +344,4 @@ def prepare(log, protocol: Protocol) -> Setting:
                    t_split_s=t_split, R_bp=R_bp, mount_source=mount_source, mount_estimate=mount_est, tilt=tilt,
                    tilt_description=tilt_desc, g_train=g_train, g_test=g_test, declination_rad=decl,
                    reference=reference, ref_train=ref_train, ref_test=ref_test, noise_sigma_T=float(sigma),
-                   noise_source=noise_source, truth=truth, notes=notes)
+                   noise_source=noise_source, truth=truth, notes=notes, train_steps=train_steps)

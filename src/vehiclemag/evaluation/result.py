@@ -126,6 +126,7 @@ class Evaluation:
     tilt: str
     notes: list = field(default_factory=list)
     mount_estimate: Any = None
+    train_log: bool = False  # trained on a separate log (train_fraction not used)
 
     def as_dict(self, *, details: bool = False) -> dict[str, Any]:
         out = {"reference": self.reference, "samples": int(self.samples),
@@ -136,7 +137,8 @@ class Evaluation:
 
     def details(self) -> dict[str, Any]:
         """Everything beside the contract: split, noise, mount, tilt, notes, per-method extras."""
-        d = {"train_fraction": self.train_fraction, "t_split_s": self.t_split_s, "n_train": self.n_train,
+        d = {"train_fraction": None if self.train_log else self.train_fraction, "train_log": self.train_log,
+             "t_split_s": self.t_split_s, "n_train": self.n_train,
              "n_test": self.n_test, "noise_sigma_uT": self.noise_sigma_T * 1e6, "noise_source": self.noise_source,
              "mount": self.mount_source, "tilt": self.tilt, "notes": list(self.notes), "methods": {}}
         if self.mount_estimate is not None:
@@ -199,8 +201,9 @@ class Evaluation:
         """A plain-text table for the terminal."""
         head = (f"{'method':<18} {'status':<8} {'RMSE°':>7} {'p95°':>7} {'max°':>7} {'hard µT':>8} "
                 f"{'soft µT':>8} {'CRLB°':>7} {'ratio':>6}")
-        lines = [f"reference: {self.reference}, {self.samples} samples scored; trained on the first "
-                 f"{self.train_fraction:.0%} ({self.n_train} samples, t < {self.t_split_s:.1f} s)", head,
+        trained = (f"a separate log ({self.n_train} samples)" if self.train_log else
+                   f"the first {self.train_fraction:.0%} ({self.n_train} samples, t < {self.t_split_s:.1f} s)")
+        lines = [f"reference: {self.reference}, {self.samples} samples scored; trained on {trained}", head,
                  "-" * len(head)]
 
         def f(v, w, p=2):

@@ -4,7 +4,8 @@
   result to both parts. A planar sensor-frame result gets its pass-through third axis
   completed from the model's vertical field first
   (:func:`vehiclemag.estimation.calibration.vertical.complete_vertical`), so tilt
-  compensation does not mix its raw hard iron into the horizontal field.
+  compensation does not mix its raw hard iron into the horizontal field, and its tilt is
+  compensated relative to the attitude it was fitted at (:mod:`.plane_tilt`).
 * :class:`CausalStrategy` (``causal`` tag True): the calibrator runs over the whole log,
   sample by sample; every sample is corrected with the estimate *before* it
   (``estimates_before()``), i.e. what a phone would have had at that time; its parameter
@@ -33,6 +34,7 @@ from vehiclemag.estimation.calibration.diagnostics import plane_axes_from_spread
 from vehiclemag.estimation.calibration.vertical import complete_vertical, out_of_plane_axis, vertical_offset_T
 from vehiclemag.estimation.heading import heading_from_field
 
+from .plane_tilt import relative_gravity, sensor_plane_fit
 from .protocol import Setting
 
 
@@ -84,9 +86,12 @@ class BatchStrategy:
     def run(self, cal: Calibrator, res: CalibrationResult, s: Setting) -> Run | None:
         if not res.usable:
             return None
-        used = complete_vertical(res, s.train, s.g_train) if s.g_test is not None else res
-        return Run(headings(used, s.train.b_T, s.R_bp, s.g_train, s.declination_rad),
-                   headings(used, s.test.b_T, s.R_bp, s.g_test, s.declination_rad), res, res)
+        g_train, g_test = s.g_train, s.g_test
+        if sensor_plane_fit(res):  # levelled at the training attitude: tilt relative to it (.plane_tilt)
+            g_train, g_test = (relative_gravity(res.plane_axes, s.g_train, g) for g in (s.g_train, s.g_test))
+        used = complete_vertical(res, s.train, g_train) if g_test is not None else res
+        return Run(headings(used, s.train.b_T, s.R_bp, g_train, s.declination_rad),
+                   headings(used, s.test.b_T, s.R_bp, g_test, s.declination_rad), res, res)
 
 
 class CausalStrategy:
@@ -104,10 +109,12 @@ class CausalStrategy:
             return None
         n_train = s.train.n  # the training part is the first samples of the log
         q = out_of_plane_axis(est.plane_axes)
+        # the recursion fits the sensor plane: tilt relative to its training attitude (.plane_tilt)
+        g_train, g_test = (relative_gravity(est.plane_axes, s.g_train, g) for g in (s.g_train, s.g_test))
         offset = None
-        if (s.g_test is not None and s.g_train is not None and s.data.inclination_rad is not None
+        if (g_test is not None and g_train is not None and s.data.inclination_rad is not None
                 and s.data.b_earth_total_T is not None):
-            offset = vertical_offset_T(s.train, s.g_train, q)
+            offset = vertical_offset_T(s.train, g_train, q)
 
         def part_headings(part, rows, g):
             bt = est.apply(part.b_T, rows)
@@ -120,7 +127,7 @@ class CausalStrategy:
         details = {"not_an_ellipse_yet_share": float(1 - est.valid[test_rows].mean()),
                    "t_converged_s": getattr(cal, "t_converged_s_", None)}
         # the estimate at the cut (before the first test sample), for the parameter errors
-        return Run(part_headings(s.train, np.arange(n_train), s.g_train), part_headings(s.test, test_rows, s.g_test),
+        return Run(part_headings(s.train, np.arange(n_train), g_train), part_headings(s.test, test_rows, g_test),
                    est.result_at(n_train), res, scored=res.usable, causal=True, details=details)
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from vehiclemag.apps.commands import _args
 from vehiclemag.apps.commands._output import add_json_flag, print_json
-from vehiclemag.apps.commands.calibrate import _format_arg, log_options
+from vehiclemag.apps.commands.calibrate import _date_arg, _format_arg, log_options
 from vehiclemag.errors import InputError
 
 
@@ -19,6 +19,25 @@ def register(sub) -> None:
                    help="tilt compensation: imu = accelerometer + gyroscope filter, accelerometer = "
                         "low-pass of the specific force; auto (default) = imu when the log has a "
                         "gyroscope, else accelerometer; truth: simulated logs only")
+    p.add_argument("--heading", choices=("field", "gyro"), default="field",
+                   help="field (default): each sample's corrected field; gyro: fused with the gyroscope")
+    p.add_argument("--min-speed", metavar="M/S", type=_args.non_negative, default=5.0,
+                   help="GNSS course used as a reference (scoring and course-aided fits) from this speed (default 5)")
+    p.add_argument("--max-course-sigma", metavar="DEG", type=_args.positive, default=3.0,
+                   help="... and only with a course 1-sigma up to this (default 3; estimated from the speed when "
+                        "the log has none)")
+    p.add_argument("--fit-min-speed", metavar="M/S", type=_args.non_negative,
+                   help="other --min-speed for the course-aided fits only (e.g. slow calibration circles)")
+    p.add_argument("--fit-max-course-sigma", metavar="DEG", type=_args.positive,
+                   help="other --max-course-sigma for the course-aided fits only")
+    p.add_argument("--train-log", metavar="TRAIN_LOG",
+                   help="calibrate every method on this log (same mount) and score on all of LOG")
+    p.add_argument("--train-format", metavar="NAME|MAPPING.toml",
+                   help="format of --train-log (default: detected)")
+    p.add_argument("--calibration", metavar="RESULT.json",
+                   help="score this result of 'vehiclemag calibrate --out' (as method 'calibration', beside --methods; "
+                        "--methods none for it alone)")
+    _date_arg(p)
     p.add_argument("--details", action="store_true", help="with --json: add a 'details' object")
     p.add_argument("--headings", metavar="OUT.parquet",
                    help="write the per-sample headings every method was scored on (t_s, method, sample, "
@@ -35,10 +54,25 @@ def run(args) -> int:
         raise InputError("--details goes with --json")
     from vehiclemag.io.autopilot_calibration import side_by_side, side_by_side_text
 
+    if args.train_format and not args.train_log:
+        raise InputError("--train-format goes with --train-log")
     if args.headings:
         _check_writable(args.headings)
     log = load_log(args.log, format=args.format, options=log_options(args))
-    ev = evaluate_log(log, methods=args.methods, train_fraction=args.train_fraction, tilt=args.tilt)
+    train = load_log(args.train_log, format=args.train_format) if args.train_log else None
+    methods = args.methods
+    if args.calibration:
+        from vehiclemag.estimation.calibration.fixed import FixedCalibrator, read_result
+        from vehiclemag.estimation.calibration.registry import resolve_calibrators
+
+        given = ("calibration", FixedCalibrator(result=read_result(args.calibration)))
+        methods = [given] + ([] if methods.strip() == "none" else resolve_calibrators(methods))
+    elif methods.strip() == "none":
+        raise InputError("--methods none goes with --calibration")
+    ev = evaluate_log(log, methods=methods, train_fraction=args.train_fraction, tilt=args.tilt, date=args.date,
+                      train_log=train, heading=args.heading, min_speed_mps=args.min_speed,
+                      max_course_sigma_deg=args.max_course_sigma, fit_min_speed_mps=args.fit_min_speed,
+                      fit_max_course_sigma_deg=args.fit_max_course_sigma)
     if args.headings:
         ev.save_headings(args.headings)
     autopilot = side_by_side(log, ev)  # the autopilot's own calibration (ULog, DataFlash) beside the fits

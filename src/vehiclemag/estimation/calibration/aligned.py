@@ -128,7 +128,8 @@ class GnssAlignedCalibrator(Calibrator):
         t = shape.tags()
         return CalibratorTags(geometry="level", output_frame="body_level", crlb_param_set=t.crlb_param_set,
                               heading_reference=t.heading_reference or "gnss_course", rotation_from_gnss=True,
-                              needs_gnss=True, needs_gyro=t.needs_gyro, needs_earth_model=True)
+                              needs_gnss=True, needs_gyro=t.needs_gyro, needs_earth_model=True,
+                              input_calibrated=t.input_calibrated)
 
     def __init__(self, *, shape: str = "magnitude", min_speed_mps: float = 5.0,
                  max_course_sigma_rad: float = np.deg2rad(3.0), max_yaw_rate_radps: float | None = None,

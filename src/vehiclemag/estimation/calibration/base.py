@@ -51,6 +51,8 @@ class CalibratorTags:
     causal : the estimate before each sample is available (``estimates_before()``); the
         calibrator runs over a whole log without seeing later samples.
     needs_gnss, needs_gyro, needs_earth_model : inputs without which it refuses.
+    input_calibrated : the readings must already be calibrated (a phone OS's field); an
+        uncalibrated one is refused.
     absolute_scale : the corrected field has the Earth field's size (False: only its shape,
         e.g. the source paper's minor semi-axis).
     """
@@ -65,6 +67,7 @@ class CalibratorTags:
     needs_gyro: bool = False
     needs_earth_model: bool = False
     absolute_scale: bool = True
+    input_calibrated: bool = False
 
     def __post_init__(self):
         for name, value, allowed in (("geometry", self.geometry, GEOMETRIES),

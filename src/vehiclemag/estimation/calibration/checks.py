@@ -48,10 +48,12 @@ def _distortion(rng):
     return 0.5 * (w + w.T), rng.uniform(-30e-6, 30e-6, 3)
 
 
-def level_drive_data(*, n: int = 6000, rate_hz: float = 50.0, seed: int = 0) -> CalibrationData:
+def level_drive_data(*, n: int = 6000, rate_hz: float = 50.0, seed: int = 0,
+                     calibrated: bool = False) -> CalibrationData:
     """A level drive in circles (yaw rate 0.3 ± 0.15 rad/s, 10 m/s) with a mounted, distorted phone:
     readings, gravity, accelerometer, gyroscope, GNSS course (0.5° sigma) and the Earth-field model.
-    The yaw rate varies so that a gyroscope's scale error and rate bias are separable."""
+    The yaw rate varies so that a gyroscope's scale error and rate bias are separable.
+    ``calibrated``: no distortion (what a phone OS's calibrated field would be)."""
     from .gnss_aided import earth_field_level_T
 
     rng = np.random.default_rng(seed)
@@ -62,6 +64,8 @@ def level_drive_data(*, n: int = 6000, rate_hz: float = 50.0, seed: int = 0) -> 
     R_bp = Rotation.from_euler("zyx", [25.0, 2.0, -3.0], degrees=True).as_matrix()  # phone -> body
     b_body = earth_field_level_T(psi, B_TOTAL_T, INCLINATION_RAD, DECLINATION_RAD)
     W, c = _distortion(rng)
+    if calibrated:
+        W, c = np.eye(3), np.zeros(3)
     b = (b_body @ R_bp) @ W.T + c + 0.1e-6 * rng.standard_normal((n, 3))
     down = np.array([0.0, 0.0, -1.0]) @ R_bp
     w_body = np.column_stack([np.zeros(n), np.zeros(n), -yaw_rate])  # heading clockwise, z up
@@ -234,13 +238,14 @@ def check_calibrator(calibrator: Calibrator, *, seed: int = 0) -> None:
     ck.params()
     tags = ck.tags()
     if tags is not None:
-        data = tumble_data(seed=seed) if tags.geometry == "3d" else level_drive_data(seed=seed)
+        data = (level_drive_data(seed=seed, calibrated=True) if tags.input_calibrated else
+                tumble_data(seed=seed) if tags.geometry == "3d" else level_drive_data(seed=seed))
         what = "on " + ("3D tumble data" if tags.geometry == "3d" else "a level drive")
         cal = ck.fit(calibrator.clone(), data, what)
         if cal is not None:
             ck.result_agrees(tags, cal, data, what)
             ck.deterministic(cal, data, what)
-        level = level_drive_data(seed=seed)
+        level = level_drive_data(seed=seed, calibrated=tags.input_calibrated)
         needs = {"needs_gnss": dict(course_rad=None, course_sigma_rad=None, speed_mps=None),
                  "needs_gyro": dict(gyro_radps=None),
                  "needs_earth_model": dict(b_earth_total_T=None, inclination_rad=None, declination_rad=None)}
