@@ -151,14 +151,16 @@ def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = 1
 @functools.lru_cache(maxsize=1)
 def physics_source_hash() -> str:
     """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
-    and the materials): part of every solution and response cache key, so a change to the
+    the materials and the remanence draw): part of every solution and response cache key, so a change to the
     discretization or the solver never serves a result computed by the old code (the
     package version alone missed such changes between releases)."""
     import vehiclemag.vehicle.materials
+    import vehiclemag.vehicle.remanence
     from vehiclemag import field
 
     h = hashlib.sha256()
-    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [Path(vehiclemag.vehicle.materials.__file__)]
+    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [
+        Path(vehiclemag.vehicle.materials.__file__), Path(vehiclemag.vehicle.remanence.__file__)]
     for path in paths:
         h.update(path.name.encode())
         h.update(path.read_bytes())
@@ -191,7 +193,9 @@ def _solution_from_arrays(vehicle: Vehicle, disc: Discretization, arrays: dict, 
 
 
 def vehicle_solution(vehicle: Vehicle, disc: Discretization = Discretization(), use_cache: bool = True) -> VehicleSolution:
-    """The solved vehicle, from the on-disk cache when a valid entry exists."""
+    """The solved vehicle type (every car of it: the part columns of
+    :meth:`VehicleSolution.for_instance`), from the on-disk cache when a valid entry exists.
+    The key is the type's (geometry, materials, discretization, code), not the car's."""
     key = _solution_key(vehicle, disc)
     if use_cache:
         hit = cache.load("solution", key)
@@ -210,10 +214,11 @@ def vehicle_solution(vehicle: Vehicle, disc: Discretization = Discretization(), 
 
 
 def response_from_solution(vehicle: Vehicle, sol: VehicleSolution, points_body_m) -> MountResponse:
-    """Equation (1) at points, from a solved vehicle."""
+    """Equation (1) at points, from a solved vehicle type: the hard iron is that of the car
+    ``vehicle.instance`` (its drawn remanence combined from the solution's part columns)."""
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    f = induced_field(sol, pts)  # (P, 3, columns)
+    f = induced_field(sol.for_instance(vehicle.instance), pts)  # (P, 3, base columns)
     W = np.eye(3)[None] + f[:, :, 0:3]
     b = f[:, :, 3]
     K = len(vehicle.circuits)
@@ -233,7 +238,8 @@ def mount_response(vehicle: Vehicle, points_body_m, disc: Discretization = Discr
     """
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    key = cache.make_key("response", vehicle.content_hash, disc.as_dict(), physics_source_hash(), pts)
+    key = cache.make_key("response", vehicle.content_hash, vehicle.instance_key, disc.as_dict(),
+                         physics_source_hash(), pts)
     if use_cache:
         hit = cache.load("response", key)
         if hit is not None:

@@ -17,7 +17,11 @@ assembled and LU-factored once and solved for the columns
 * ``uniform_x, uniform_y, uniform_z``: a uniform 1 T applied field along body x, y, z
   (no remanence) -- the soft-iron response;
 * ``remanent``: the remanent polarizations alone -- the hard-iron response;
-* ``circuit:<name>``: the field of each circuit at 1 A (no remanence).
+* ``circuit:<name>``: the field of each circuit at 1 A (no remanence);
+* ``part:<name>:x|y|z``: a remanent polarization of 1 T along body x, y, z in steel part
+  ``<name>`` alone (sheets: its tangential part) -- the basis of the remanence each car
+  of the type carries (:mod:`vehiclemag.vehicle.remanence`), so that any car is a linear
+  combination of columns of the one solve (:meth:`VehicleSolution.for_instance`).
 
 Any other excitation is their linear combination, which is what makes a drive cost a
 3x3 matrix product per sample (:mod:`vehiclemag.field.response`).
@@ -33,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from vehiclemag.errors import InputError
 from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Discretization, Model, discretize
 from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, near_pairs
@@ -225,10 +230,45 @@ def _parallel(func, items) -> None:
             pass
 
 
-def excitation_columns(circuit_names) -> tuple[str, ...]:
+def excitation_columns(circuit_names, remanence_parts=()) -> tuple[str, ...]:
     return ("uniform_x", "uniform_y", "uniform_z", "remanent") + tuple(
         f"circuit:{c}" for c in circuit_names
-    )
+    ) + tuple(f"part:{p}:{a}" for p in remanence_parts for a in "xyz")
+
+
+def remanence_parts(vehicle: Vehicle, model: Model) -> tuple[str, ...]:
+    """The vehicle's remanence carriers (:func:`vehiclemag.vehicle.remanence.carrier_names`)
+    that have elements in ``model``."""
+    from vehiclemag.vehicle.remanence import carrier_names
+
+    present = set(model.component_names)
+    return tuple(n for n in carrier_names(vehicle.components) if n in present)
+
+
+def _part_remanence_columns(vehicle: Vehicle, model: Model, parts) -> list[np.ndarray]:
+    """Right-hand sides of a unit remanent polarization along body x, y, z of each part:
+    sheet unknowns take its tangential components, solid cells the polarization scaled by
+    the part's mesh volume over its cells' volume (the remanent moment exact, as for the
+    file's own remanence, :func:`vehiclemag.field.discretize.solid_cell_parts`)."""
+    sh, ce = model.sheets, model.cells
+    F = len(sh)
+    comps = {c.name: c for c in vehicle.components}
+    cols = []
+    for name in parts:
+        k = model.component_names.index(name)
+        on_sheet = sh.component == k
+        on_cell = ce.component == k
+        fill = 1.0
+        if on_cell.any():
+            fill = comps[name].volume_m3 / float(ce.volume_m3[on_cell].sum())
+        for a in range(3):
+            col = np.zeros(model.n_dof)
+            if on_sheet.any():
+                col[: 2 * F].reshape(F, 2)[on_sheet] = sh.basis[on_sheet, a, :]
+            if on_cell.any():
+                col[2 * F:].reshape(-1, 3)[on_cell, a] = fill
+            cols.append(col)
+    return cols
 
 
 def _remanence_dofs(model: Model) -> np.ndarray:
@@ -241,8 +281,9 @@ def _remanence_dofs(model: Model) -> np.ndarray:
     return np.concatenate(parts)
 
 
-def right_hand_sides(vehicle: Vehicle, model: Model) -> np.ndarray:
-    """The excitation columns of equation (1): (n_dof, n_columns)."""
+def right_hand_sides(vehicle: Vehicle, model: Model, parts=None) -> np.ndarray:
+    """The excitation columns of equation (1): (n_dof, n_columns); ``parts`` the remanence
+    carriers (default :func:`remanence_parts`)."""
     pts, _ = collocation(model)
     X = _response_rows(model)
     elem = _element_of_dof(model)
@@ -251,6 +292,8 @@ def right_hand_sides(vehicle: Vehicle, model: Model) -> np.ndarray:
     for circ in vehicle.circuits:
         b = circuit_field_per_ampere(circ, pts)  # (M, 3)
         cols.append(np.einsum("ri,ri->r", X, b[elem]))
+    parts = remanence_parts(vehicle, model) if parts is None else parts
+    cols.extend(_part_remanence_columns(vehicle, model, parts))
     return np.stack(cols, axis=1)
 
 
@@ -271,13 +314,47 @@ class VehicleSolution:
     circuit_names: tuple[str, ...]
     solve_seconds: float = 0.0
 
+    @property
+    def remanence_parts(self) -> tuple[str, ...]:
+        """The parts with ``part:<name>:x|y|z`` columns, in their order."""
+        return tuple(dict.fromkeys(c.split(":")[1] for c in self.columns if c.startswith("part:")))
+
+    @property
+    def n_base_columns(self) -> int:
+        """The uniform, remanent and circuit columns (those before the parts')."""
+        return 4 + len(self.circuit_names)
+
+    def part_columns(self) -> np.ndarray:
+        """(n_dof, P, 3): the polarization per tesla of remanence along body x, y, z of each
+        of :attr:`remanence_parts`."""
+        return self.x[:, self.n_base_columns:].reshape(self.x.shape[0], -1, 3)
+
+    def for_instance(self, instance) -> VehicleSolution:
+        """The solution of one car (a :class:`~vehiclemag.vehicle.remanence.Instance`, or None
+        for the type): the base columns, with the car's drawn remanence added to
+        ``remanent`` as the combination of the part columns. Parts of the draw that the
+        solution has no column for are an error (a solution of another type)."""
+        base = self.x[:, : self.n_base_columns]
+        if instance is not None and len(instance.parts):
+            have = {p: i for i, p in enumerate(self.remanence_parts)}
+            missing = [p for p in instance.parts if p not in have]
+            if missing:
+                raise InputError(f"vehicle {self.vehicle_name!r}: the solution has no remanence column "
+                                 f"for part(s) {', '.join(missing)} (a solution of another vehicle type)")
+            idx = [have[p] for p in instance.parts]
+            base = base.copy()
+            base[:, 3] += np.einsum("npa,pa->n", self.part_columns()[:, idx, :], instance.remanence_T)
+        return VehicleSolution(self.vehicle_name, self.model, self.columns[: self.n_base_columns], base,
+                               self.discretization, self.circuit_names, self.solve_seconds)
+
     def moment_Am2(self, b_ext_body_T=(0.0, 0.0, 0.0), currents_A=None) -> np.ndarray:
-        """Total magnetic moment of the vehicle [A m^2], body frame, in an applied field."""
+        """Total magnetic moment of the vehicle [A m^2], body frame, in an applied field
+        (the remanence of the file alone: :meth:`for_instance` adds a car's)."""
         coeff = np.zeros(len(self.columns))
         coeff[:3] = b_ext_body_T
         coeff[3] = 1.0
         if currents_A is not None:
-            coeff[4:] = currents_A
+            coeff[4: self.n_base_columns] = currents_A
         x = self.x @ coeff
         sh, ce = self.model.sheets, self.model.cells
         F = len(sh)
@@ -291,12 +368,13 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     """Assemble, factor once, solve for every unit excitation."""
     t0 = time.perf_counter()
     model = discretize(vehicle, disc) if model is None else model
-    rhs = right_hand_sides(vehicle, model)
+    parts = remanence_parts(vehicle, model)
+    rhs = right_hand_sides(vehicle, model, parts)
     x = solve_operator(model, disc.near_ratio, rhs, disc.magnet_average_ratio)
     return VehicleSolution(
         vehicle_name=vehicle.name,
         model=model,
-        columns=excitation_columns(vehicle.circuit_names()),
+        columns=excitation_columns(vehicle.circuit_names(), parts),
         x=x,
         discretization=disc,
         circuit_names=vehicle.circuit_names(),

@@ -12,7 +12,7 @@ import hashlib
 import json
 import re
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -21,12 +21,14 @@ from scipy.spatial.transform import Rotation
 
 from vehiclemag.errors import GeometryError, InputError
 from vehiclemag.vehicle.materials import LIBRARY, Material, get_material
+from vehiclemag.vehicle.remanence import Instance, RemanenceModel
 from vehiclemag.resources import meshes_dir
 
 KINDS = ("solid", "shell")
 _NAME_RE = re.compile(r"^[A-Za-z0-9_.-]+$")
 
-_TOP_KEYS = {"vehicle", "materials", "components", "circuits", "mounts", "cabin"}
+_TOP_KEYS = {"vehicle", "materials", "components", "circuits", "mounts", "cabin", "remanence"}
+_REMANENCE_KEYS = {"sigma_T", "car_log_sigma", "instance", "source"}
 _VEHICLE_KEYS = {"name", "description", "length_m", "width_m", "height_m", "wheelbase_m"}
 _MATERIAL_KEYS = {"mu_r", "remanence_T", "ferromagnetic", "source"}
 _COMPONENT_KEYS = {
@@ -109,6 +111,20 @@ class Vehicle:
     source: Path | None = None
     content_hash: str = ""
     dimensions_m: dict = field(default_factory=dict)
+    remanence_model: RemanenceModel = field(default_factory=RemanenceModel)
+    instance: Instance | None = None
+
+    @property
+    def instance_key(self) -> str:
+        """The car's key (:attr:`Instance.key`), "" for the type itself (no drawn remanence):
+        with ``content_hash`` it identifies everything that depends on the car."""
+        return "" if self.instance is None else self.instance.key
+
+    def with_instance(self, seed: int | None) -> Vehicle:
+        """Car ``seed`` of this vehicle's type (None: the type, no drawn remanence). Same seed,
+        same car; the geometry and so the field solution are shared by every car."""
+        inst = None if seed is None else Instance.of(self.components, self.remanence_model, seed)
+        return replace(self, instance=inst)
 
     @property
     def magnetic_components(self) -> tuple[Component, ...]:
@@ -310,8 +326,46 @@ def _file_hash(paths: list[Path], params: dict) -> str:
     return h.hexdigest()
 
 
-def load_vehicle(path: str | Path) -> Vehicle:
-    """Load a vehicle TOML file (or a preset name, see :func:`resolve_vehicle`)."""
+#: ``load_vehicle(..., instance=PRESET_DEFAULT)``: the instance the file names, else car 0 for a
+#: shipped preset (the realistic world by default), else the type without drawn remanence
+PRESET_DEFAULT = "preset-default"
+
+#: The car a shipped preset is loaded as when no seed is given: a random draw of the preset's
+#: type like any other (docs/remanence.md gives its hard iron at the mounts).
+PRESET_DEFAULT_INSTANCE = 0
+
+
+def _remanence_table(doc: dict, path: Path):
+    """(RemanenceModel, instance seed or PRESET_DEFAULT or None) from the [remanence] table."""
+    table = doc.get("remanence", {})
+    if not isinstance(table, dict):
+        raise InputError(f"{path}: [remanence] must be a table")
+    _check_keys(table, _REMANENCE_KEYS, "[remanence]", path)
+    kw = {k: table[k] for k in ("sigma_T", "car_log_sigma", "source") if k in table}
+    try:
+        model = RemanenceModel(**kw)
+    except (InputError, TypeError) as err:
+        raise InputError(f"{path}: {err}") from None
+    inst = table.get("instance", PRESET_DEFAULT)
+    if inst is not PRESET_DEFAULT and (isinstance(inst, bool) or not isinstance(inst, int) or inst < 0):
+        raise InputError(f"{path}: [remanence].instance must be an integer >= 0 (a car's seed), got {inst!r}")
+    return model, inst
+
+
+def _is_preset(path: Path) -> bool:
+    try:
+        return path.resolve().parent == meshes_dir().resolve()
+    except OSError:
+        return False
+
+
+def load_vehicle(path: str | Path, instance=PRESET_DEFAULT) -> Vehicle:
+    """Load a vehicle TOML file (or a preset name, see :func:`resolve_vehicle`).
+
+    ``instance``: which car of the type (a seed >= 0, see :mod:`vehiclemag.vehicle.remanence`),
+    None for the type itself (no drawn remanence), or :data:`PRESET_DEFAULT`: the file's
+    ``[remanence].instance``, else car :data:`PRESET_DEFAULT_INSTANCE` for a shipped preset,
+    else the type."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"vehicle file {path} not found")
@@ -362,7 +416,12 @@ def load_vehicle(path: str | Path) -> Vehicle:
         if np.any(cmax <= cmin):
             raise InputError(f"{path}: [cabin] max_m must exceed min_m on every axis")
     mesh_files = sorted({c.mesh_path for c in comps})
-    return Vehicle(
+    rem_model, file_instance = _remanence_table(doc, path)
+    if instance is PRESET_DEFAULT:
+        instance = file_instance
+    if instance is PRESET_DEFAULT:
+        instance = PRESET_DEFAULT_INSTANCE if _is_preset(path) else None
+    vehicle = Vehicle(
         name=str(head["name"]),
         description=str(head.get("description", "")),
         components=tuple(comps),
@@ -373,7 +432,9 @@ def load_vehicle(path: str | Path) -> Vehicle:
         source=path.resolve(),
         content_hash=_file_hash([path] + mesh_files, {}),
         dimensions_m={k: head[k] for k in ("length_m", "width_m", "height_m", "wheelbase_m") if k in head},
+        remanence_model=rem_model,
     )
+    return vehicle.with_instance(instance)
 
 
 def preset_names() -> list[str]:
@@ -381,14 +442,15 @@ def preset_names() -> list[str]:
     return sorted(p.stem for p in meshes_dir().glob("*.toml"))
 
 
-def resolve_vehicle(name_or_path: str | Path) -> Vehicle:
-    """A preset name (``hatchback``) or a path to a vehicle TOML file."""
+def resolve_vehicle(name_or_path: str | Path, instance=PRESET_DEFAULT) -> Vehicle:
+    """A preset name (``hatchback``) or a path to a vehicle TOML file; ``instance`` as in
+    :func:`load_vehicle`."""
     p = Path(name_or_path)
     if p.suffix == ".toml" or p.exists():
-        return load_vehicle(p)
+        return load_vehicle(p, instance)
     candidate = meshes_dir() / f"{name_or_path}.toml"
     if candidate.is_file():
-        return load_vehicle(candidate)
+        return load_vehicle(candidate, instance)
     raise InputError(
         f"unknown vehicle {str(name_or_path)!r}: not a file, and not a preset "
         f"({', '.join(preset_names()) or 'none shipped'})"
