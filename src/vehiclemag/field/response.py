@@ -26,6 +26,7 @@ from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Cells, Discretization, Model, Sheets
 from vehiclemag.field.solver import VehicleSolution, induced_field, solve_vehicle
 from vehiclemag.vehicle.description import Vehicle
+from vehiclemag.vehicle.remanence import carrier_names
 
 
 @dataclass(frozen=True)
@@ -148,27 +149,45 @@ def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = 1
 # --------------------------------------------------------------------------- caching
 
 
-@functools.lru_cache(maxsize=1)
-def physics_source_hash() -> str:
-    """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
-    the materials and the remanence draw): part of every solution and response cache key, so a change to the
-    discretization or the solver never serves a result computed by the old code (the
-    package version alone missed such changes between releases)."""
-    import vehiclemag.vehicle.materials
-    import vehiclemag.vehicle.remanence
-    from vehiclemag import field
-
+def _source_hash(paths) -> str:
     h = hashlib.sha256()
-    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [
-        Path(vehiclemag.vehicle.materials.__file__), Path(vehiclemag.vehicle.remanence.__file__)]
     for path in paths:
         h.update(path.name.encode())
         h.update(path.read_bytes())
     return h.hexdigest()
 
 
+@functools.lru_cache(maxsize=1)
+def physics_source_hash() -> str:
+    """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
+    and the materials): part of every solution and response cache key, so a change to the
+    discretization or the solver never serves a result computed by the old code (the
+    package version alone missed such changes between releases)."""
+    import vehiclemag.vehicle.materials
+    from vehiclemag import field
+
+    return _source_hash(sorted(Path(field.__file__).parent.glob("*.py"))
+                        + [Path(vehiclemag.vehicle.materials.__file__)])
+
+
+@functools.lru_cache(maxsize=1)
+def remanence_source_hash() -> str:
+    """SHA-256 of :mod:`vehiclemag.vehicle.remanence` (how a car is drawn): part of the key of
+    every response of a car, not of the type's solution (which holds the draw's basis only:
+    the carriers, which its key names)."""
+    import vehiclemag.vehicle.remanence
+
+    return _source_hash([Path(vehiclemag.vehicle.remanence.__file__)])
+
+
 def _solution_key(vehicle: Vehicle, disc: Discretization) -> str:
-    return cache.make_key("solution", vehicle.content_hash, disc.as_dict(), physics_source_hash())
+    return cache.make_key("solution", vehicle.content_hash, disc.as_dict(), physics_source_hash(),
+                          list(carrier_names(vehicle.components)))
+
+
+def _instance_key(vehicle: Vehicle) -> str:
+    """The car's part of a response key ("" for the type)."""
+    return "" if vehicle.instance is None else vehicle.instance_key + remanence_source_hash()
 
 
 def _solution_arrays(sol: VehicleSolution) -> dict:
@@ -238,8 +257,8 @@ def mount_response(vehicle: Vehicle, points_body_m, disc: Discretization = Discr
     """
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    key = cache.make_key("response", vehicle.content_hash, vehicle.instance_key, disc.as_dict(),
-                         physics_source_hash(), pts)
+    key = cache.make_key("response", vehicle.content_hash, _instance_key(vehicle), disc.as_dict(),
+                         physics_source_hash(), list(carrier_names(vehicle.components)), pts)
     if use_cache:
         hit = cache.load("response", key)
         if hit is not None:

@@ -47,12 +47,14 @@ class RemanenceModel:
     source : where the values come from.
 
     The defaults are calibrated so that the horizontal hard iron at the presets'
-    dashboard mounts matches 25 real cars (median 23 uT, IQR 19-45 uT; the calibration
-    is ``benchmarks/calibrate_remanence.py``, docs/remanence.md).
+    dashboard mounts matches 25 real cars (median 23.1 uT, IQR 19.5-48.3 uT): 1,000 cars per
+    preset give a median of 27.0 uT, IQR 15.8-43.5 uT (``benchmarks/calibrate_remanence.py``,
+    docs/remanence.md). ``sigma_T`` is an effective value: uniform per part, it stands
+    also for the variation within a part and for unmodelled sources near the mount.
     """
 
-    sigma_T: float = 0.006
-    car_log_sigma: float = 0.5
+    sigma_T: float = 0.11
+    car_log_sigma: float = 0.4
     source: str = "calibrated to dashboard hard iron of real cars (docs/remanence.md)"
 
     def __post_init__(self):

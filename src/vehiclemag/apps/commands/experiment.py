@@ -18,6 +18,8 @@ def register(sub) -> None:
     r.add_argument("--out", metavar="DIR", help="output directory (default results/NAME)")
     r.add_argument("--workers", metavar="N", type=int, default=1, help="worker processes (default 1)")
     r.add_argument("--quiet", action="store_true", help="no progress display")
+    r.add_argument("--set", metavar="KEY=VALUE", action="append", default=[],
+                   help="override a [parameters] key (a TOML value, or a string; repeatable)")
     add_json_flag(r)
     r.set_defaults(func=run)
     ls = esub.add_parser("list", help="list the experiments")
@@ -38,10 +40,10 @@ def list_experiments(args) -> int:
 
 
 def run(args) -> int:
-    from vehiclemag.apps.experiments.config import load_config
+    from vehiclemag.apps.experiments.config import load_config, parse_overrides
     from vehiclemag.apps.experiments.runner import run_experiment
 
-    cfg = load_config(args.config)
+    cfg = load_config(args.config, parse_overrides(args.set))
     out = Path(args.out) if args.out else Path("results") / cfg.name
     res = run_experiment(cfg, out, workers=args.workers, quiet=args.quiet or args.json)
     if args.json:

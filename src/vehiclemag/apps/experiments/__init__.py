@@ -29,6 +29,7 @@ EXPERIMENTS = {
     "mount_placement": "vehiclemag.apps.experiments.mount_placement",
     "route_coverage": "vehiclemag.apps.experiments.route_coverage",
     "disturbances": "vehiclemag.apps.experiments.disturbances",
+    "sim_to_real": "vehiclemag.apps.experiments.sim_to_real",
 }
 
 

@@ -161,8 +161,26 @@ class ExperimentConfig:
 _HEAD_KEYS = {"name", "description", "seed"}
 
 
-def config_from_dict(doc: dict, *, path: Path | None = None, base: Path | None = None) -> ExperimentConfig:
-    """Validate a parsed TOML document (see the module docstring)."""
+def parse_overrides(items) -> dict:
+    """``["KEY=VALUE", ...]`` (``--set``) -> {KEY: value}: VALUE read as a TOML value
+    (``3``, ``true``, ``["a", "b"]``) or, if it is none, as the string itself."""
+    out = {}
+    for item in items or ():
+        key, sep, value = item.partition("=")
+        key = key.strip()
+        if not sep or not key:
+            raise InputError(f"--set {item!r}: expected KEY=VALUE")
+        try:
+            out[key] = tomllib.loads(f"v = {value}")["v"]
+        except tomllib.TOMLDecodeError:
+            out[key] = value
+    return out
+
+
+def config_from_dict(doc: dict, *, path: Path | None = None, base: Path | None = None,
+                     overrides: dict | None = None) -> ExperimentConfig:
+    """Validate a parsed TOML document (see the module docstring); ``overrides`` replace
+    [parameters] keys (relative paths among them are from the working directory)."""
     from vehiclemag.apps.experiments import EXPERIMENTS, experiment_module
 
     src = str(path) if path is not None else "<config>"
@@ -187,12 +205,19 @@ def config_from_dict(doc: dict, *, path: Path | None = None, base: Path | None =
     if not isinstance(params_table, dict):
         raise InputError(f"{src}: [parameters] must be a table")
     module = experiment_module(name)
+    if overrides:
+        kinds = {p.name: p.kind for p in module.PARAMETERS}
+        params_table = dict(params_table)
+        for key, value in overrides.items():
+            if kinds.get(key) == "path" and isinstance(value, str):
+                value = str(Path.cwd() / value)
+            params_table[key] = value
     params = parse_parameters(params_table, module.PARAMETERS, f"{src}: [parameters]", base)
     return ExperimentConfig(name, path, seed, desc, params, doc)
 
 
-def load_config(path) -> ExperimentConfig:
-    """Read and validate ``path`` (TOML)."""
+def load_config(path, overrides: dict | None = None) -> ExperimentConfig:
+    """Read and validate ``path`` (TOML), with ``overrides`` of its [parameters] (``--set``)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"experiment configuration {path}: not found")
@@ -200,4 +225,4 @@ def load_config(path) -> ExperimentConfig:
         doc = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as err:
         raise InputError(f"{path}: not valid TOML: {err}") from None
-    return config_from_dict(doc, path=path)
+    return config_from_dict(doc, path=path, overrides=overrides)

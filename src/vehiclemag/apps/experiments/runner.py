@@ -5,7 +5,9 @@
     out/tables/NAME.csv and NAME.parquet   one per table the experiment returns
     out/figures/NAME.png                   the figures it draws (vehiclemag.apps.plotting)
     out/summary.md                         configuration, versions, results in brief
-    out/result.json                        the experiment's headline numbers
+    out/result.json                        the experiment's headline numbers (or its own result
+                                           document, ``Output.result_json``; the run's metadata
+                                           then goes to out/run.json)
 """
 
 from __future__ import annotations
@@ -49,12 +51,14 @@ class Context:
 @dataclass
 class Output:
     """What an experiment returns: tables (name -> list of row dicts of scalars), the figure
-    files it wrote, a markdown summary body and headline numbers (JSON-able)."""
+    files it wrote, a markdown summary body and headline numbers (JSON-able); ``result_json``:
+    a document of a fixed shape for result.json instead of the run's metadata."""
 
     tables: dict = field(default_factory=dict)
     figures: list = field(default_factory=list)
     summary: str = ""
     headline: dict = field(default_factory=dict)
+    result_json: dict | None = None
 
 
 @dataclass
@@ -137,7 +141,12 @@ def run_experiment(config, out, *, workers: int = 1, quiet: bool = False) -> Run
     tables = {name: write_table(rows, ctx.tables_dir, name) for name, rows in result.tables.items()}
     head = {"experiment": cfg.name, "seconds": seconds, "workers": workers, "versions": versions(),
             "config": cfg.as_dict(), "headline": result.headline}
-    (out / "result.json").write_text(json.dumps(head, indent=2, default=_clean, allow_nan=True) + "\n")
+    dump = json.dumps(head, indent=2, default=_clean, allow_nan=True) + "\n"
+    if result.result_json is None:
+        (out / "result.json").write_text(dump)
+    else:
+        (out / "run.json").write_text(dump)
+        (out / "result.json").write_text(json.dumps(result.result_json, indent=2, default=_clean) + "\n")
     md = [f"# Experiment `{cfg.name}`", ""]
     if cfg.description:
         md += [cfg.description, ""]

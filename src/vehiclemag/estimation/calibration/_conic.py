@@ -33,22 +33,25 @@ def conic_to_centre_matrix(coef):
     return centre, m
 
 
-def halir_flusser(x, y):
+def halir_flusser(x, y, weights=None):
     """Direct least-squares ellipse fit (Fitzgibbon et al. 1999, in the numerically
-    stable form of Halir & Flusser 1998) on data normalised to zero mean, unit RMS.
+    stable form of Halir & Flusser 1998) on data normalised to zero mean, unit RMS;
+    ``weights`` (N,) > 0 weight each point's algebraic residual (default equal).
 
     Returns (centre (2,), M (2,2), condition) in the original units, or None when
     the data define no ellipse. ``condition`` is that of the normalised scatter matrix.
     """
     x = np.asarray(x, float)
     y = np.asarray(y, float)
-    mx, my = x.mean(), y.mean()
-    s = np.sqrt(np.mean((x - mx) ** 2 + (y - my) ** 2))
+    w = np.ones(len(x)) if weights is None else np.asarray(weights, float)
+    mx, my = np.average(x, weights=w), np.average(y, weights=w)
+    s = np.sqrt(np.average((x - mx) ** 2 + (y - my) ** 2, weights=w))
     if not s > 0:
         return None
     u, v = (x - mx) / s, (y - my) / s
-    d1 = np.stack([u * u, u * v, v * v], axis=1)
-    d2 = np.stack([u, v, np.ones_like(u)], axis=1)
+    sw = np.sqrt(w)[:, None]
+    d1 = np.stack([u * u, u * v, v * v], axis=1) * sw
+    d2 = np.stack([u, v, np.ones_like(u)], axis=1) * sw
     s1, s2, s3 = d1.T @ d1, d1.T @ d2, d2.T @ d2
     cond = float(np.linalg.cond(np.block([[s1, s2], [s2.T, s3]])))
     try:

@@ -1,0 +1,331 @@
+"""Simulated cars against real ones: the circle fit and the naive heading on the dashboard of each.
+
+The protocol of the real logs (a navigation-grade IMU taped to the middle of the dashboard,
+x forward; slow circles, then a town drive with a 1 Hz GPS) run on a population of cars:
+every preset in ``vehicles`` times ``cars_per_vehicle`` vehicle seeds (each car of a type
+differs by the remanence drawn for its steel, :mod:`vehiclemag.vehicle.remanence`; one
+solve per type serves them all). Per car:
+
+* circles: :func:`vehiclemag.drive.circles.circle_trajectory` on uneven ground at the
+  start of the town drive (``circle_*``, ``tilt_*``), with the 12 V loads switching and
+  no traffic (a parking lot or a roundabout);
+* drive: the SUMO scenario (one drive shared by all cars, ``scenario``, ``drive_s``), with
+  the type's traffic model and currents;
+* the fits of :mod:`vehiclemag.evaluation.circle_fit`, the same for real and simulated:
+  ``hard_iron_h_uT`` |c|, ``axis_ratio`` a/b, ``radius_ratio`` sqrt(ab) over the IGRF
+  horizontal field at the site, ``circle_residual_uT`` (the survey fit), and
+  ``naive_rmse_deg`` (the direct ellipse on the circles applied to the drive without
+  tilt compensation, scored against the GNSS course at the fixes at 5 m/s or faster;
+  the course from consecutive fixes, as in the real logs) and ``best_rmse_deg`` (the
+  better of the naive and the survey fit so applied).
+
+"real" is computed from the folder ``real_logs`` (the car-dashboard-imu layout:
+``NAME.toml``, ``NAME-circle.csv.gz``, ``NAME-drive.csv.gz``, optional
+``circle-survey.csv``), with the same fits on the recordings; the survey's rows add
+their own fits of the circles of more cars (hard iron, ratio, radius, residual only).
+Without ``real_logs`` the "real" block is left out. ``DIR/result.json`` is
+``{"simulated": {KEY: S}, "real": {KEY: S}}`` with ``S = {median, q1, q3, min, max, n}``.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime as dt
+import gzip
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from vehiclemag.apps.experiments.config import Param, non_empty, positive
+from vehiclemag.apps.experiments.runner import Output, markdown_table
+from vehiclemag.errors import InputError
+
+KEYS = ("hard_iron_h_uT", "axis_ratio", "radius_ratio", "circle_residual_uT", "naive_rmse_deg", "best_rmse_deg")
+
+PARAMETERS = (
+    Param("vehicles", "list[str]", ["hatchback", "sedan", "ev"], "presets or TOML paths (vehicle types)", non_empty),
+    Param("cars_per_vehicle", "int", 4, "vehicle seeds 0..N-1 drawn per type", positive),
+    Param("mount", "str", "dashboard:0,0,0", "where the IMU sits, x forward, z up"),
+    Param("sensor", "str", "ADIS16488A", "sensor suite (its GNSS replaced by a 1 Hz receiver)"),
+    Param("gnss_rate_hz", "float", 1.0, "GPS rate [Hz]", positive),
+    Param("rate_hz", "float", 40.0, "IMU rate [Hz]", positive),
+    Param("scenario", "str", "calibration_town", "SUMO scenario of the town drive"),
+    Param("drive_s", "float", 300.0, "town drive length [s]", positive),
+    Param("circle_radius_m", "float", 12.0, "radius of the circles [m]", positive),
+    Param("circle_speed_mps", "float", 3.0, "speed in the circles [m/s]", positive),
+    Param("circle_turns", "float", 4.0, "turns", positive),
+    Param("tilt_sigma_deg", "float", 1.0, "1-sigma pitch and roll of the ground under the circles [deg]",
+          lambda v: None if v >= 0 else "must be >= 0"),
+    Param("tilt_length_m", "float", 5.0, "correlation length of the ground tilt [m]", positive),
+    Param("traffic", "bool", True, "neighbours' fields in the town drive"),
+    Param("min_speed_mps", "float", 5.0, "GNSS fixes scored from this speed [m/s]", positive),
+    Param("real_logs", "path", None, "folder of real logs (car-dashboard-imu layout); none: no 'real'"),
+)
+
+
+# --------------------------------------------------------------------------- fits on arrays
+
+
+def _course_from_fixes(t_s, lon_deg, lat_deg):
+    """(speed [m/s], course [rad]) at each fix from the geodesic between consecutive fixes, centred:
+    the mean of the two intervals around the fix (circular for the course); NaN where either
+    interval is slower than 1 m/s, as in the real logs."""
+    from pyproj import Geod
+
+    az, _, dist = Geod(ellps="WGS84").inv(lon_deg[:-1], lat_deg[:-1], lon_deg[1:], lat_deg[1:])
+    v = np.asarray(dist) / np.diff(t_s)
+    az = np.radians(np.asarray(az))
+    speed = np.full(len(t_s), np.nan)
+    course = np.full(len(t_s), np.nan)
+    speed[1:-1] = 0.5 * (v[:-1] + v[1:])
+    c = np.exp(1j * az[:-1]) + np.exp(1j * az[1:])
+    course[1:-1] = np.where((v[:-1] >= 1.0) & (v[1:] >= 1.0), np.mod(np.angle(c), 2 * np.pi), np.nan)
+    return speed, course
+
+
+def car_metrics(circle, drive, *, expected_h_T: float, declination_rad: float, min_speed_mps: float) -> dict:
+    """The six numbers of one car from arrays: ``circle`` = horizontal body readings (N, 2) [T];
+    ``drive`` = dict(t_s, b_h_T (M, 2), fix_t_s, course_rad, speed_mps)."""
+    from vehiclemag.evaluation.circle_fit import heading_rmse_deg, naive_fit, survey_fit
+
+    fit, naive = survey_fit(circle), naive_fit(circle)
+    row = {k: float("nan") for k in KEYS}
+    if fit is not None:
+        row.update(hard_iron_h_uT=fit.hard_iron_T / 1e-6, axis_ratio=fit.axis_ratio,
+                   radius_ratio=fit.radius_T / expected_h_T, circle_residual_uT=fit.residual_T / 1e-6)
+    rmse = {}
+    for name, f in (("naive", naive), ("survey", fit)):
+        if f is not None and drive is not None:
+            rmse[name], row["scored_fixes"] = heading_rmse_deg(
+                f, drive["t_s"], drive["b_h_T"], drive["fix_t_s"], drive["course_rad"], drive["speed_mps"],
+                declination_rad=declination_rad, min_speed_mps=min_speed_mps)
+    if rmse:
+        row["naive_rmse_deg"] = rmse.get("naive", float("nan"))
+        finite = [v for v in rmse.values() if np.isfinite(v)]
+        row["best_rmse_deg"] = min(finite) if finite else float("nan")
+    return row
+
+
+def stats(values) -> dict:
+    """``{median, q1, q3, min, max, n}`` of the finite values (None for each when there are none)."""
+    v = np.asarray([x for x in values if x is not None and np.isfinite(x)], float)
+    if not len(v):
+        return {"median": None, "q1": None, "q3": None, "min": None, "max": None, "n": 0}
+    q1, med, q3 = np.percentile(v, [25, 50, 75])
+    return {"median": float(med), "q1": float(q1), "q3": float(q3), "min": float(v.min()), "max": float(v.max()),
+            "n": int(len(v))}
+
+
+# --------------------------------------------------------------------------- real logs
+
+
+def _read_csv_gz(path: Path) -> dict:
+    try:
+        with gzip.open(path, "rt", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+    except (OSError, EOFError, csv.Error) as err:
+        raise InputError(f"{path}: cannot read: {err}") from None
+    if not rows:
+        raise InputError(f"{path}: no rows")
+    need = ("time_s", "unix_time_s", "mag_x_gauss", "mag_y_gauss", "lon_deg", "lat_deg", "speed_mps",
+            "course_deg", "gps_fix")
+    missing = [k for k in need if k not in rows[0]]
+    if missing:
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)} (car-dashboard-imu layout)")
+
+    def col(k):
+        out = np.empty(len(rows))
+        for i, r in enumerate(rows):
+            try:
+                out[i] = float(r[k]) if r[k] != "" else np.nan
+            except ValueError:
+                raise InputError(f"{path}: line {i + 2}, column {k!r}: not a number: {r[k]!r}") from None
+        return out
+
+    return {k: col(k) for k in need}
+
+
+def _real_horizontal_T(d) -> np.ndarray:
+    """The VN-100 axes (x forward, y right, z down) to body x forward, y left, in tesla."""
+    return np.stack([d["mag_x_gauss"], -d["mag_y_gauss"]], axis=1) * 1e-4
+
+
+def _site_field(lon, lat, when):
+    from vehiclemag.sensing.earth_field import igrf
+
+    ef = igrf(np.array([lon]), np.array([lat]), np.array([0.0]), when)
+    b = np.asarray(ef.b_world_T, float).reshape(-1, 3)[0]
+    return float(np.hypot(b[0], b[1])), float(np.ravel(ef.declination_rad)[0])
+
+
+def real_rows(folder: Path, min_speed_mps: float) -> list[dict]:
+    """One row per recording (every fit) and per survey car (circle fits only)."""
+    if not folder.is_dir():
+        raise InputError(f"real_logs: {folder} is not a folder")
+    rows = []
+    for mapping in sorted(folder.glob("*.toml")):
+        name = mapping.stem
+        cpath, dpath = folder / f"{name}-circle.csv.gz", folder / f"{name}-drive.csv.gz"
+        if not (cpath.is_file() and dpath.is_file()):
+            continue
+        c, d = _read_csv_gz(cpath), _read_csv_gz(dpath)
+        fix = d["gps_fix"] == 1
+        when = dt.datetime.fromtimestamp(float(np.median(d["unix_time_s"])), dt.timezone.utc).replace(tzinfo=None)
+        bh, decl = _site_field(float(np.nanmedian(d["lon_deg"][fix])), float(np.nanmedian(d["lat_deg"][fix])), when)
+        drive = {"t_s": d["time_s"], "b_h_T": _real_horizontal_T(d), "fix_t_s": d["time_s"][fix],
+                 "course_rad": np.radians(d["course_deg"][fix]), "speed_mps": d["speed_mps"][fix]}
+        row = car_metrics(_real_horizontal_T(c), drive, expected_h_T=bh, declination_rad=decl,
+                          min_speed_mps=min_speed_mps)
+        rows.append({"car": name, "source": "recording", **row})
+    survey = folder / "circle-survey.csv"
+    if survey.is_file():
+        with open(survey, newline="") as fh:
+            for i, r in enumerate(csv.DictReader(fh)):
+                try:
+                    rows.append({"car": r["car"], "source": "survey", "hard_iron_h_uT": float(r["centre_uT"]),
+                                 "axis_ratio": float(r["ratio"]), "radius_ratio": float(r["radius_over_expected"]),
+                                 "circle_residual_uT": float(r["residual_uT"])})
+                except (KeyError, ValueError) as err:
+                    raise InputError(f"{survey}: row {i + 2}: {err}") from None
+    if not rows:
+        raise InputError(f"real_logs: {folder} holds no NAME.toml with NAME-circle.csv.gz and NAME-drive.csv.gz, "
+                         "nor a circle-survey.csv")
+    return rows
+
+
+# --------------------------------------------------------------------------- simulated cars
+
+
+def _suite(name: str, gnss_rate_hz: float):
+    from vehiclemag.sensing.sensors import resolve_suite
+    from vehiclemag.sensing.sensors.presets import GNSS
+
+    suite = resolve_suite(name)
+    return replace(suite, name=f"{suite.name} + {gnss_rate_hz:g} Hz GPS",
+                   gnss=replace(GNSS["phone"], rate_hz=gnss_rate_hz))
+
+
+def _log_horizontal_T(log) -> np.ndarray:
+    R = np.asarray(log.constants["R_body_from_phone"], float)
+    return (np.asarray(log.mag["b_T"], float) @ R.T)[:, :2]
+
+
+def _drive_arrays(log) -> dict:
+    g = log.gnss
+    fix = np.asarray(g["fix"], bool)
+    t = np.asarray(g.t_s, float)[fix]
+    speed, course = _course_from_fixes(t, np.asarray(g["lon_deg"], float)[fix], np.asarray(g["lat_deg"], float)[fix])
+    return {"t_s": np.asarray(log.mag.t_s, float), "b_h_T": _log_horizontal_T(log), "fix_t_s": t,
+            "course_rad": course, "speed_mps": speed}
+
+
+def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
+    from vehiclemag.apps.experiments import _drive
+    from vehiclemag.apps.experiments._progress import Progress
+    from vehiclemag.drive.circles import circle_trajectory
+    from vehiclemag.field.response import response_from_solution, vehicle_solution
+    from vehiclemag.sensing.disturbances import DEFAULT_CURRENTS
+    from vehiclemag.sensing.simulate import SimulationOptions, simulate
+    from vehiclemag.vehicle.description import resolve_vehicle
+    from vehiclemag.vehicle.mount import resolve_mount
+
+    mount = resolve_mount(p["mount"])
+    suite = _suite(p["sensor"], p["gnss_rate_hz"])
+    drive_traj = _drive.trajectory(p["scenario"], duration_s=p["drive_s"], rate_hz=p["rate_hz"], seed=seed)
+    rows = []
+    n_cars = len(p["vehicles"]) * p["cars_per_vehicle"]
+    with Progress("cars", n_cars, quiet=quiet) as bar:
+        for vname in p["vehicles"]:
+            vtype = resolve_vehicle(vname, instance=None)
+            sol = vehicle_solution(vtype)
+            traffic = _drive.traffic_model(vtype) if p["traffic"] else None
+            point = [mount.position_body_m(vtype)]
+            for car_seed in range(p["cars_per_vehicle"]):
+                car = vtype.with_instance(car_seed)
+                resp = response_from_solution(car, sol, point)
+                circ = circle_trajectory(
+                    lon_deg=float(drive_traj.lon_deg[0]), lat_deg=float(drive_traj.lat_deg[0]),
+                    alt_m=float(drive_traj.alt_m[0]), radius_m=p["circle_radius_m"], speed_mps=p["circle_speed_mps"],
+                    turns=p["circle_turns"], rate_hz=p["rate_hz"], tilt_sigma_deg=p["tilt_sigma_deg"],
+                    tilt_length_m=p["tilt_length_m"], seed=seed * 1000 + car_seed)
+                log_seed = seed * 1000 + car_seed
+                c_log = simulate(car, mount, circ, suite, log_seed, response=resp,
+                                 options=SimulationOptions(currents=DEFAULT_CURRENTS, traffic=None))
+                d_log = simulate(car, mount, drive_traj, suite, log_seed, response=resp,
+                                 options=SimulationOptions(currents=DEFAULT_CURRENTS, traffic=traffic))
+                ef = c_log.metadata["earth_field"]
+                b_world = np.asarray(ef["b_world_T"], float)
+                row = car_metrics(_log_horizontal_T(c_log), _drive_arrays(d_log),
+                                  expected_h_T=float(np.hypot(b_world[0], b_world[1])),
+                                  declination_rad=float(d_log.metadata["earth_field"]["declination_rad"]),
+                                  min_speed_mps=p["min_speed_mps"])
+                b = resp.hard_iron_T[0]
+                rows.append({"car": f"{vtype.name}#{car_seed}", "vehicle": vtype.name, "vehicle_seed": car_seed,
+                             "source": "simulated", "true_hard_iron_h_uT": float(np.hypot(b[0], b[1]) / 1e-6),
+                             **row})
+                bar.update()
+    return rows
+
+
+# --------------------------------------------------------------------------- the experiment
+
+
+def _figure(sim_rows, real_rows_, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+    for ax, key in zip(axes.ravel(), KEYS):
+        groups = [("simulated", [r.get(key) for r in sim_rows]), ("real", [r.get(key) for r in real_rows_])]
+        groups = [(n, [v for v in vals if v is not None and np.isfinite(v)]) for n, vals in groups]
+        groups = [g for g in groups if g[1]]
+        if groups:
+            ax.boxplot([g[1] for g in groups], tick_labels=[g[0] for g in groups], whis=(0, 100))
+            for i, (_, vals) in enumerate(groups):
+                jitter = np.random.default_rng(i).uniform(-0.12, 0.12, len(vals))
+                ax.plot(np.full(len(vals), i + 1) + jitter, vals, "o", ms=3, alpha=0.6)
+        ax.set_title(key)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Simulated cars against real cars (dashboard IMU, circles then a town drive)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _comparison(sim: dict, real: dict) -> list[dict]:
+    out = []
+    for k in KEYS:
+        s, r = sim[k], real.get(k, {})
+        ratio = None
+        if s["median"] is not None and r.get("median"):
+            ratio = (s["median"] - 1) / (r["median"] - 1) if k == "axis_ratio" else s["median"] / r["median"]
+        out.append({"quantity": k, "simulated_median": s["median"], "simulated_q1": s["q1"], "simulated_q3": s["q3"],
+                    "real_median": r.get("median"), "real_q1": r.get("q1"), "real_q3": r.get("q3"),
+                    "real_n": r.get("n"), "median_ratio": ratio})
+    return out
+
+
+def run(p: dict, ctx) -> Output:
+    sim_rows = simulated_rows(p, ctx.seed, ctx.quiet)
+    result = {"simulated": {k: stats([r.get(k) for r in sim_rows]) for k in KEYS}}
+    tables = {"simulated_cars": sim_rows}
+    real = []
+    if p["real_logs"] is not None:
+        real = real_rows(Path(p["real_logs"]), p["min_speed_mps"])
+        result["real"] = {k: stats([r.get(k) for r in real]) for k in KEYS}
+        tables["real_cars"] = real
+    figures = [_figure(sim_rows, real, ctx.figure("distributions"))]
+    summary = [f"{len(sim_rows)} simulated cars ({', '.join(p['vehicles'])} x {p['cars_per_vehicle']} seeds)"
+               + (f", {len(real)} real rows from `{p['real_logs']}`" if real else ", no real logs given") + ".", ""]
+    if real:
+        comp = _comparison(result["simulated"], result["real"])
+        tables["comparison"] = comp
+        summary += ["median_ratio: simulated / real median (axis_ratio: of the excess over 1).", "",
+                    markdown_table(comp)]
+    else:
+        summary.append(markdown_table([{"quantity": k, **result["simulated"][k]} for k in KEYS]))
+    return Output(tables=tables, figures=figures, summary="\n".join(summary), headline=result, result_json=result)

@@ -1,0 +1,82 @@
+"""Slow circles on uneven ground: the calibration circles of a roundabout or a parking lot.
+
+The real circle recordings this reproduces (a car driving a few slow turns, 2-4 m/s)
+are not a clean ellipse: the ground under a roundabout or a parking lot is not level,
+and every change of pitch or roll tips part of the vertical field (~45 uT at mid
+latitudes) into the horizontal plane, 0.8 uT per degree. The ground here is a seeded
+random surface: pitch and roll of the car are two independent Gaussian processes along
+the path, each with 1-sigma ``tilt_sigma_deg`` and a Gaussian correlation over
+``tilt_length_m`` of travel. Assumption (not measured here): paved lots and
+roundabouts are built with 1-5 % drainage slopes (0.6-2.9 deg) and patched, uneven
+surfaces, so a 1-sigma of about 1 deg over a few metres; the body roll from the
+lateral acceleration (:data:`vehiclemag.drive.resample.ROLL_GRADIENT_DEG_PER_G`) is added.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vehiclemag.drive.resample import ROLL_GRADIENT_DEG_PER_G
+from vehiclemag.drive.trajectory import Trajectory
+from vehiclemag.errors import InputError
+
+_G = 9.80665
+_EARTH_RADIUS_M = 6_371_000.0
+
+
+def _correlated(rng, s_m, length_m: float, sigma: float) -> np.ndarray:
+    """A zero-mean Gaussian process at path distances ``s_m`` with 1-sigma ``sigma`` and a
+    Gaussian correlation of length ``length_m`` (white noise on a grid of length/8, smoothed)."""
+    if sigma == 0.0:
+        return np.zeros(len(s_m))
+    step = length_m / 8.0
+    grid = np.arange(-4 * length_m, s_m[-1] + 4 * length_m + step, step)
+    white = rng.standard_normal(len(grid))
+    k = np.arange(-4 * length_m, 4 * length_m + step / 2, step)
+    kernel = np.exp(-0.5 * (k / (length_m / 2.0)) ** 2)
+    smooth = np.convolve(white, kernel / np.sqrt(np.sum(kernel**2)), mode="same")
+    return sigma * np.interp(s_m, grid, smooth)
+
+
+def circle_trajectory(*, lon_deg: float, lat_deg: float, alt_m: float = 0.0, radius_m: float = 12.0,
+                      speed_mps: float = 3.0, turns: float = 4.0, rate_hz: float = 40.0,
+                      tilt_sigma_deg: float = 1.0, tilt_length_m: float = 5.0, clockwise: bool = False,
+                      seed: int = 0) -> Trajectory:
+    """``turns`` circles of ``radius_m`` at ``speed_mps`` round a centre at (lon, lat), counter-clockwise
+    (a right-hand-traffic roundabout) unless ``clockwise``, on ground tilted as the module says."""
+    for name, v in (("radius_m", radius_m), ("speed_mps", speed_mps), ("turns", turns), ("rate_hz", rate_hz),
+                    ("tilt_length_m", tilt_length_m)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"circle_trajectory: {name} must be > 0, got {v!r}")
+    if not (np.isfinite(tilt_sigma_deg) and tilt_sigma_deg >= 0):
+        raise InputError(f"circle_trajectory: tilt_sigma_deg must be >= 0, got {tilt_sigma_deg!r}")
+    n = int(round(turns * 2 * np.pi * radius_m / speed_mps * rate_hz))
+    t = np.arange(n) / rate_hz
+    sign = 1.0 if clockwise else -1.0  # heading rate, positive turning right
+    yaw_rate = sign * speed_mps / radius_m
+    heading = np.mod(yaw_rate * t, 2 * np.pi)
+    # position on the circle: the centre lies to the right (clockwise) or left of the path
+    bearing_from_centre = heading - sign * np.pi / 2
+    east = radius_m * np.sin(bearing_from_centre)
+    north = radius_m * np.cos(bearing_from_centre)
+    rng = np.random.default_rng([int(seed), 0xC12C1E])
+    s = speed_mps * t
+    sigma = np.radians(tilt_sigma_deg)
+    a_lat = np.full(n, -speed_mps * yaw_rate)
+    pitch = _correlated(rng, s, tilt_length_m, sigma)
+    roll = _correlated(rng, s, tilt_length_m, sigma) + np.radians(ROLL_GRADIENT_DEG_PER_G) / _G * a_lat
+    lat = lat_deg + np.degrees(north / _EARTH_RADIUS_M)
+    lon = lon_deg + np.degrees(east / (_EARTH_RADIUS_M * np.cos(np.radians(lat_deg))))
+    empty = np.zeros(0)
+    return Trajectory(
+        t_s=t, segment=np.zeros(n, int), x_m=east, y_m=north, z_m=np.zeros(n), lon_deg=lon, lat_deg=lat,
+        alt_m=np.full(n, float(alt_m)), heading_rad=heading, pitch_rad=pitch, roll_rad=roll,
+        speed_mps=np.full(n, float(speed_mps)), accel_long_mps2=np.zeros(n), accel_lat_mps2=a_lat,
+        yaw_rate_rps=np.full(n, yaw_rate), convergence_rad=np.zeros(n),
+        neighbour_offsets=np.zeros(n + 1, int), neighbour_id=empty.astype(object),
+        neighbour_class=empty.astype(object), neighbour_x_m=empty, neighbour_y_m=empty,
+        neighbour_heading_rad=empty, neighbour_length_m=empty,
+        metadata={"scenario": "circles", "rate_hz": float(rate_hz), "radius_m": float(radius_m),
+                  "speed_mps": float(speed_mps), "turns": float(turns), "tilt_sigma_deg": float(tilt_sigma_deg),
+                  "tilt_length_m": float(tilt_length_m), "seed": int(seed)},
+    )
