@@ -60,13 +60,13 @@ def test_field_command_json(hatchback, capsys):
 
 def test_field_command_shows_where_hard_iron_cancels(hatchback, capsys):
     """Between the front door woofers (polarized towards the cabin, fields opposed across
-    the car) the console's b is a small difference: its parts' fields sum to ~20x |b|
+    the car) the type's console b is a small difference: its parts' fields sum to ~20x |b|
     (measured 22.3), against ~4x at the dashboard (3.8), where one side's woofer and the
     engine dominate."""
     c = {}
     for mount in ("console", "dashboard"):
-        assert cli.main(["field", "--vehicle", "hatchback", "--mount", mount, "--json"]) == 0
+        assert cli.main(["field", "--vehicle", "hatchback", "--vehicle-seed", "type", "--mount", mount, "--json"]) == 0
         c[mount] = json.loads(capsys.readouterr().out)["hard_iron_cancellation"]
     assert c["console"] > 15.0 and c["dashboard"] < 5.0, c
-    assert cli.main(["field", "--vehicle", "hatchback", "--mount", "console"]) == 0
+    assert cli.main(["field", "--vehicle", "hatchback", "--vehicle-seed", "type", "--mount", "console"]) == 0
     assert "cancellation x22" in capsys.readouterr().out

@@ -281,7 +281,9 @@ def simulate(vehicle, mount, trajectory, sensors, seed: int, *, earth_field: Ear
     metadata = {
         "config": {
             "vehicle": None if vehicle is None else {"name": vehicle.name, "content_hash": vehicle.content_hash,
-                                                    "source": str(vehicle.source) if vehicle.source else None},
+                                                    "source": str(vehicle.source) if vehicle.source else None,
+                                                    "instance": None if vehicle.instance is None
+                                                    else vehicle.instance.as_dict()},
             "mount": dict(mount.as_dict(), position_body_m=response.points_body_m[0].tolist()),
             "sensors": suite.as_dict(), "parts": part_meta, "seed": int(seed), "rate_hz": rate,
             "circuits": list(names), "currents": options.currents.as_dict(),

@@ -335,6 +335,21 @@ PRESET_DEFAULT = "preset-default"
 PRESET_DEFAULT_INSTANCE = 0
 
 
+def vehicle_seed(text: str):
+    """A ``--vehicle-seed`` value: an integer >= 0 (a car), or ``type`` (None: no drawn remanence)."""
+    import argparse
+
+    if text.strip().lower() == "type":
+        return None
+    try:
+        seed = int(text)
+    except ValueError:
+        seed = -1
+    if seed < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0 (a car of the type) or 'type', got {text!r}")
+    return seed
+
+
 def _remanence_table(doc: dict, path: Path):
     """(RemanenceModel, instance seed or PRESET_DEFAULT or None) from the [remanence] table."""
     table = doc.get("remanence", {})

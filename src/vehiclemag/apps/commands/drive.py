@@ -7,6 +7,7 @@ import numpy as np
 from vehiclemag.drive import defaults
 from vehiclemag.apps.commands._output import add_json_flag, print_json
 from vehiclemag.errors import InputError
+from vehiclemag.vehicle.description import PRESET_DEFAULT, vehicle_seed
 
 
 def register(sub) -> None:
@@ -20,6 +21,9 @@ def register(sub) -> None:
                    help="lon/lat [deg] of the origin of a --net without projection")
     p.add_argument("--vehicle", metavar="V", default=defaults.DEFAULT_VEHICLE,
                    help=f"preset or TOML file (default {defaults.DEFAULT_VEHICLE}); 'none' for free space")
+    p.add_argument("--vehicle-seed", metavar="K", type=vehicle_seed, default=PRESET_DEFAULT,
+                   help="car K of the vehicle type: the remanence drawn for its steel (docs/remanence.md), or "
+                        "'type' for none; default car 0 of a preset, else the file's [remanence].instance or the type")
     p.add_argument("--mount", metavar="M", default=defaults.DEFAULT_MOUNT,
                    help=f"mount preset or POINT:ORIENTATION (default {defaults.DEFAULT_MOUNT}; see `vehiclemag mounts`)")
     p.add_argument("--sensor", metavar="NAME", default=defaults.DEFAULT_SENSOR,
@@ -57,7 +61,8 @@ def run(args) -> int:
         sc = scenarios.get(args.scenario or defaults.DEFAULT_SCENARIO)
     suite = resolve_suite(args.sensor)  # check the cheap inputs before driving
     mount = resolve_mount(args.mount)
-    vehicle = None if args.vehicle.lower() == "none" else resolve_vehicle(args.vehicle)
+    vehicle = None if args.vehicle.lower() == "none" else resolve_vehicle(
+        args.vehicle, args.vehicle_seed)
     if vehicle is not None:
         vehicle.mount(mount.point)
     options = sumo.SumoOptions(on_route_end=sumo.RouteEnd.EXTEND)

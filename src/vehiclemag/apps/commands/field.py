@@ -10,7 +10,7 @@ from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.hard_iron_sources import cancellation, remanent_part_fields
 from vehiclemag.field.response import check_points_outside, response_from_solution, vehicle_solution
 from vehiclemag.frames import T_PER_UT, attitude
-from vehiclemag.vehicle.description import DEFAULT_VEHICLE, resolve_vehicle
+from vehiclemag.vehicle.description import DEFAULT_VEHICLE, PRESET_DEFAULT, resolve_vehicle, vehicle_seed
 
 DEFAULT_MOUNT = "dashboard"
 
@@ -30,6 +30,9 @@ def register(sub) -> None:
         ),
     )
     p.add_argument("--vehicle", default=DEFAULT_VEHICLE, help="preset name or vehicle TOML path")
+    p.add_argument("--vehicle-seed", metavar="K", type=vehicle_seed, default=PRESET_DEFAULT,
+                   help="car K of the vehicle type: the remanence drawn for its steel (docs/remanence.md), or "
+                        "'type' for none; default car 0 of a preset, else the file's [remanence].instance or the type")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--mount", help=f"named mount point (default {DEFAULT_MOUNT})")
     where.add_argument("--point", nargs=3, type=float, metavar=("X", "Y", "Z"), help="point [m], body frame")
@@ -39,7 +42,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    veh = resolve_vehicle(args.vehicle)
+    veh = resolve_vehicle(args.vehicle, args.vehicle_seed)
     if args.point is not None:
         point = np.array(args.point, dtype=float)
         mount = None
@@ -58,6 +61,7 @@ def run(args) -> int:
     b_field = resp.field_body_T(b_earth_body, currents if len(currents) else None)
     out = {
         "vehicle": veh.name,
+        "vehicle_seed": None if veh.instance is None else veh.instance.seed,
         "mount": mount,
         "point_m": point.tolist(),
         "soft_iron": resp.soft_iron[0].tolist(),
