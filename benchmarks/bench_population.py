@@ -9,7 +9,10 @@ car's hard iron is a combination of the solve's part columns. Measured:
 * ``solve_base_s``: the same solve without the part columns (what a type cost before);
 * ``population_s``: ``n_cars`` cars' mount responses from that one solution
   (:func:`vehiclemag.field.response.response_from_solution` of ``vehicle.with_instance(seed)``),
-  and the distribution of their horizontal hard iron at the mount.
+  and the distribution of their horizontal hard iron at the mount;
+* the cars' remanent moment (steel remanence plus the file's magnets, at zero applied field)
+  against the type's induced moment in a 50 uT horizontal field along x: ships carry
+  permanent and induced magnetizations of comparable size.
 
     PYTHONPATH=src python benchmarks/bench_population.py [--preset hatchback] [--n-cars 100]
 """
@@ -52,6 +55,9 @@ def main(argv=None) -> int:
                   for s in range(args.n_cars)])
     pop_s = time.perf_counter() - t0
     bh = np.hypot(b[:, 0], b[:, 1]) * 1e6
+    m_rem = np.array([np.linalg.norm(sol.for_instance(veh.with_instance(s).instance).moment_Am2())
+                      for s in range(args.n_cars)])
+    m_ind = float(np.linalg.norm(sol.moment_Am2((50e-6, 0.0, 0.0)) - sol.moment_Am2()))
     out = {
         "preset": args.preset, "mount": args.mount, "n_dof": model.n_dof,
         "remanence_parts": len(sol.remanence_parts), "columns": len(sol.columns),
@@ -63,6 +69,11 @@ def main(argv=None) -> int:
                            "q1": round(float(np.percentile(bh, 25)), 2),
                            "q3": round(float(np.percentile(bh, 75)), 2),
                            "min": round(float(bh.min()), 2), "max": round(float(bh.max()), 2)},
+        "remanent_moment_Am2": {"type": round(float(np.linalg.norm(sol.moment_Am2())), 1),
+                                "cars_median": round(float(np.median(m_rem)), 1),
+                                "cars_q1": round(float(np.percentile(m_rem, 25)), 1),
+                                "cars_q3": round(float(np.percentile(m_rem, 75)), 1)},
+        "induced_moment_50uT_x_Am2": round(m_ind, 1),
         "remanence_model": veh.remanence_model.as_dict(),
     }
     print(json.dumps(out, indent=1))

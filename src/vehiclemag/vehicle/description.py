@@ -336,9 +336,12 @@ PRESET_DEFAULT_INSTANCE = 0
 
 
 def vehicle_seed(text: str):
-    """A ``--vehicle-seed`` value: an integer >= 0 (a car), or ``type`` (None: no drawn remanence)."""
+    """A ``--vehicle-seed`` value: an integer >= 0 (a car), or ``type`` (None: no drawn remanence);
+    :data:`PRESET_DEFAULT` (the option's default) passes through."""
     import argparse
 
+    if text == PRESET_DEFAULT:
+        return PRESET_DEFAULT
     if text.strip().lower() == "type":
         return None
     try:
