@@ -75,3 +75,20 @@ def test_circles_on_uneven_ground():
     np.testing.assert_array_equal(again.pitch_rad, tr.pitch_rad)
     with pytest.raises(InputError, match="radius_m must be > 0"):
         circle_trajectory(lon_deg=0.0, lat_deg=0.0, radius_m=0.0)
+
+
+def test_road_tilt_on_a_drive():
+    from vehiclemag.drive.circles import with_road_tilt
+
+    base = circle_trajectory(lon_deg=-71.06, lat_deg=42.36, radius_m=500.0, speed_mps=15.0, turns=2.0,
+                             rate_hz=2.0, tilt_sigma_deg=0.0, seed=1)
+    tr = with_road_tilt(base, grade_sigma_deg=1.5, grade_length_m=200.0, crossfall_deg=1.0, crossfall_sigma_deg=0.5,
+                        crossfall_length_m=50.0, seed=3)
+    grade = np.degrees(tr.pitch_rad - base.pitch_rad)
+    cross = np.degrees(tr.roll_rad - base.roll_rad)
+    assert np.std(grade) == pytest.approx(1.5, rel=0.4)  # 6.3 km: ~30 correlation lengths
+    assert np.mean(cross) == pytest.approx(1.0, abs=0.2) and np.std(cross) == pytest.approx(0.5, rel=0.4)
+    assert tr.metadata["road_tilt"]["grade_sigma_deg"] == 1.5
+    with pytest.raises(InputError, match="grade_length_m must be > 0"):
+        with_road_tilt(base, grade_sigma_deg=1.0, grade_length_m=0.0, crossfall_deg=0.0, crossfall_sigma_deg=0.0,
+                       crossfall_length_m=50.0, seed=0)

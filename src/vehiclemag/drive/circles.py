@@ -10,9 +10,16 @@ the path, each with 1-sigma ``tilt_sigma_deg`` and a Gaussian correlation over
 roundabouts are built with 1-5 % drainage slopes (0.6-2.9 deg) and patched, uneven
 surfaces, so a 1-sigma of about 1 deg over a few metres; the body roll from the
 lateral acceleration (:data:`vehiclemag.drive.resample.ROLL_GRADIENT_DEG_PER_G`) is added.
+
+:func:`with_road_tilt` puts a drive on roads with grade and crossfall the same way, for
+nets without elevations. Assumption: town streets climb and fall by a few per cent (a
+1-sigma of 1.5 deg = 2.6 % over 200 m) and are crowned by about 2 % (1 deg, right side
+down when driving on the right), varying by 0.5 deg over 50 m.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -24,7 +31,7 @@ _G = 9.80665
 _EARTH_RADIUS_M = 6_371_000.0
 
 
-def _correlated(rng, s_m, length_m: float, sigma: float) -> np.ndarray:
+def correlated_profile(rng, s_m, length_m: float, sigma: float) -> np.ndarray:
     """A zero-mean Gaussian process at path distances ``s_m`` with 1-sigma ``sigma`` and a
     Gaussian correlation of length ``length_m`` (white noise on a grid of length/8, smoothed)."""
     if sigma == 0.0:
@@ -36,6 +43,30 @@ def _correlated(rng, s_m, length_m: float, sigma: float) -> np.ndarray:
     kernel = np.exp(-0.5 * (k / (length_m / 2.0)) ** 2)
     smooth = np.convolve(white, kernel / np.sqrt(np.sum(kernel**2)), mode="same")
     return sigma * np.interp(s_m, grid, smooth)
+
+
+def with_road_tilt(traj: Trajectory, *, grade_sigma_deg: float, grade_length_m: float, crossfall_deg: float,
+                   crossfall_sigma_deg: float, crossfall_length_m: float, seed: int) -> Trajectory:
+    """``traj`` on roads with a seeded grade and crossfall (for nets without elevations):
+    pitch += a Gaussian process of 1-sigma ``grade_sigma_deg`` over ``grade_length_m`` of
+    travel, roll += ``crossfall_deg`` (a crowned road slopes down to the right kerb: right
+    side down, positive) plus a process of ``crossfall_sigma_deg`` over ``crossfall_length_m``."""
+    for name, v in (("grade_length_m", grade_length_m), ("crossfall_length_m", crossfall_length_m)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"with_road_tilt: {name} must be > 0, got {v!r}")
+    for name, v in (("grade_sigma_deg", grade_sigma_deg), ("crossfall_sigma_deg", crossfall_sigma_deg)):
+        if not (np.isfinite(v) and v >= 0):
+            raise InputError(f"with_road_tilt: {name} must be >= 0, got {v!r}")
+    rng = np.random.default_rng([int(seed), 0x96ADE])
+    t = np.asarray(traj.t_s, float)
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (traj.speed_mps[1:] + traj.speed_mps[:-1]) * np.diff(t))])
+    pitch = np.asarray(traj.pitch_rad) + correlated_profile(rng, s, grade_length_m, np.radians(grade_sigma_deg))
+    roll = (np.asarray(traj.roll_rad) + np.radians(crossfall_deg)
+            + correlated_profile(rng, s, crossfall_length_m, np.radians(crossfall_sigma_deg)))
+    meta = dict(traj.metadata, road_tilt={"grade_sigma_deg": grade_sigma_deg, "grade_length_m": grade_length_m,
+                                          "crossfall_deg": crossfall_deg, "crossfall_sigma_deg": crossfall_sigma_deg,
+                                          "crossfall_length_m": crossfall_length_m, "seed": int(seed)})
+    return replace(traj, pitch_rad=pitch, roll_rad=roll, metadata=meta)
 
 
 def circle_trajectory(*, lon_deg: float, lat_deg: float, alt_m: float = 0.0, radius_m: float = 12.0,
@@ -63,8 +94,8 @@ def circle_trajectory(*, lon_deg: float, lat_deg: float, alt_m: float = 0.0, rad
     s = speed_mps * t
     sigma = np.radians(tilt_sigma_deg)
     a_lat = np.full(n, -speed_mps * yaw_rate)
-    pitch = _correlated(rng, s, tilt_length_m, sigma)
-    roll = _correlated(rng, s, tilt_length_m, sigma) + np.radians(ROLL_GRADIENT_DEG_PER_G) / _G * a_lat
+    pitch = correlated_profile(rng, s, tilt_length_m, sigma)
+    roll = correlated_profile(rng, s, tilt_length_m, sigma) + np.radians(ROLL_GRADIENT_DEG_PER_G) / _G * a_lat
     lat = lat_deg + np.degrees(north / _EARTH_RADIUS_M)
     lon = lon_deg + np.degrees(east / (_EARTH_RADIUS_M * np.cos(np.radians(lat_deg))))
     empty = np.zeros(0)

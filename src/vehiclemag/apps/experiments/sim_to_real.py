@@ -9,8 +9,9 @@ solve per type serves them all). Per car:
 * circles: :func:`vehiclemag.drive.circles.circle_trajectory` on uneven ground at the
   start of the town drive (``circle_*``, ``tilt_*``), with the 12 V loads switching and
   no traffic (a parking lot or a roundabout);
-* drive: the SUMO scenario (one drive shared by all cars, ``scenario``, ``drive_s``), with
-  the type's traffic model and currents;
+* drive: the SUMO scenario (one drive shared by all cars, ``scenario``, ``drive_s``) on
+  roads with a seeded grade and crossfall (:func:`vehiclemag.drive.circles.with_road_tilt`,
+  ``grade_*``, ``crossfall_*``), with the type's traffic model and currents;
 * the fits of :mod:`vehiclemag.evaluation.circle_fit`, the same for real and simulated:
   ``hard_iron_h_uT`` |c|, ``axis_ratio`` a/b, ``radius_ratio`` sqrt(ab) over the IGRF
   horizontal field at the site, ``circle_residual_uT`` (the survey fit), and
@@ -58,6 +59,12 @@ PARAMETERS = (
     Param("tilt_sigma_deg", "float", 1.0, "1-sigma pitch and roll of the ground under the circles [deg]",
           lambda v: None if v >= 0 else "must be >= 0"),
     Param("tilt_length_m", "float", 5.0, "correlation length of the ground tilt [m]", positive),
+    Param("grade_sigma_deg", "float", 1.5, "1-sigma road grade of the town drive [deg] (0: the net's own)",
+          lambda v: None if v >= 0 else "must be >= 0"),
+    Param("grade_length_m", "float", 200.0, "correlation length of the grade [m]", positive),
+    Param("crossfall_deg", "float", 1.0, "mean road crossfall, right side down [deg]"),
+    Param("crossfall_sigma_deg", "float", 0.5, "1-sigma of the crossfall about its mean [deg]",
+          lambda v: None if v >= 0 else "must be >= 0"),
     Param("traffic", "bool", True, "neighbours' fields in the town drive"),
     Param("min_speed_mps", "float", 5.0, "GNSS fixes scored from this speed [m/s]", positive),
     Param("real_logs", "path", None, "folder of real logs (car-dashboard-imu layout); none: no 'real'"),
@@ -223,7 +230,7 @@ def _drive_arrays(log) -> dict:
 def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
     from vehiclemag.apps.experiments import _drive
     from vehiclemag.apps.experiments._progress import Progress
-    from vehiclemag.drive.circles import circle_trajectory
+    from vehiclemag.drive.circles import circle_trajectory, with_road_tilt
     from vehiclemag.field.response import response_from_solution, vehicle_solution
     from vehiclemag.sensing.disturbances import DEFAULT_CURRENTS
     from vehiclemag.sensing.simulate import SimulationOptions, simulate
@@ -232,7 +239,10 @@ def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
 
     mount = resolve_mount(p["mount"])
     suite = _suite(p["sensor"], p["gnss_rate_hz"])
-    drive_traj = _drive.trajectory(p["scenario"], duration_s=p["drive_s"], rate_hz=p["rate_hz"], seed=seed)
+    drive_traj = with_road_tilt(
+        _drive.trajectory(p["scenario"], duration_s=p["drive_s"], rate_hz=p["rate_hz"], seed=seed),
+        grade_sigma_deg=p["grade_sigma_deg"], grade_length_m=p["grade_length_m"], crossfall_deg=p["crossfall_deg"],
+        crossfall_sigma_deg=p["crossfall_sigma_deg"], crossfall_length_m=50.0, seed=seed)
     rows = []
     n_cars = len(p["vehicles"]) * p["cars_per_vehicle"]
     with Progress("cars", n_cars, quiet=quiet) as bar:
