@@ -45,6 +45,27 @@ def dashboard_sensitivity(name: str, mount: str):
     return sol.remanence_parts, S.reshape(3, -1, 3), b0
 
 
+def default_cars(names) -> dict:
+    """|b| [uT] at every mount of each preset: the type and car 0 (the preset's default)."""
+    from vehiclemag.field.response import response_from_solution, vehicle_solution
+    from vehiclemag.vehicle.description import PRESET_DEFAULT_INSTANCE, resolve_vehicle
+
+    out = {}
+    for name in names:
+        veh = resolve_vehicle(name, instance=None)
+        sol = vehicle_solution(veh)
+        pts = [m.position_body_m for m in veh.mounts.values()]
+        row = {}
+        for label, seed in (("type", None), (f"car_{PRESET_DEFAULT_INSTANCE}", PRESET_DEFAULT_INSTANCE)):
+            b = response_from_solution(veh.with_instance(seed), sol, pts).hard_iron_T
+            row[label] = {m: round(float(np.linalg.norm(b[i])) * 1e6, 1) for i, m in enumerate(veh.mounts)}
+            if "dashboard" in veh.mounts:
+                i = list(veh.mounts).index("dashboard")
+                row[label]["dashboard_horizontal"] = round(float(np.hypot(b[i, 0], b[i, 1])) * 1e6, 1)
+        out[name] = row
+    return out
+
+
 def hard_iron_h_uT(S, b0, parts, model, seeds) -> np.ndarray:
     from vehiclemag.vehicle.remanence import draw
 
@@ -107,7 +128,8 @@ def main(argv=None) -> int:
            "presets": args.presets.split(","), "mount": args.mount, "n_cars_per_preset": args.n_cars,
            "type_hard_iron_h_uT": {n: round(float(np.hypot(*p[2][:2]) * 1e6), 2)
                                    for n, p in zip(args.presets.split(","), presets)},
-           "solutions_s": round(t_solve, 1), "grid": grid, "best": best}
+           "solutions_s": round(t_solve, 1), "grid": grid, "best": best,
+           "default_cars_uT": default_cars(args.presets.split(","))}
     print(json.dumps(out, indent=1))
     return 0
 
