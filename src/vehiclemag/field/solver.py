@@ -42,6 +42,7 @@ from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Discretization, Model, discretize
 from vehiclemag.field.kernel import NearPairs, cell_field, cell_field_matrix, near_pairs
 from vehiclemag.field.magnet_averaging import magnet_average_correction
+from vehiclemag.field.part_remanence import part_remanence_columns, remanence_parts
 from vehiclemag.field.sheet import charge_field, dof_field_matrix
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle.description import Vehicle
@@ -230,45 +231,10 @@ def _parallel(func, items) -> None:
             pass
 
 
-def excitation_columns(circuit_names, remanence_parts=()) -> tuple[str, ...]:
+def excitation_columns(circuit_names, parts=()) -> tuple[str, ...]:
     return ("uniform_x", "uniform_y", "uniform_z", "remanent") + tuple(
         f"circuit:{c}" for c in circuit_names
-    ) + tuple(f"part:{p}:{a}" for p in remanence_parts for a in "xyz")
-
-
-def remanence_parts(vehicle: Vehicle, model: Model) -> tuple[str, ...]:
-    """The vehicle's remanence carriers (:func:`vehiclemag.vehicle.remanence.carrier_names`)
-    that have elements in ``model``."""
-    from vehiclemag.vehicle.remanence import carrier_names
-
-    present = set(model.component_names)
-    return tuple(n for n in carrier_names(vehicle.components) if n in present)
-
-
-def _part_remanence_columns(vehicle: Vehicle, model: Model, parts) -> list[np.ndarray]:
-    """Right-hand sides of a unit remanent polarization along body x, y, z of each part:
-    sheet unknowns take its tangential components, solid cells the polarization scaled by
-    the part's mesh volume over its cells' volume (the remanent moment exact, as for the
-    file's own remanence, :func:`vehiclemag.field.discretize.solid_cell_parts`)."""
-    sh, ce = model.sheets, model.cells
-    F = len(sh)
-    comps = {c.name: c for c in vehicle.components}
-    cols = []
-    for name in parts:
-        k = model.component_names.index(name)
-        on_sheet = sh.component == k
-        on_cell = ce.component == k
-        fill = 1.0
-        if on_cell.any():
-            fill = comps[name].volume_m3 / float(ce.volume_m3[on_cell].sum())
-        for a in range(3):
-            col = np.zeros(model.n_dof)
-            if on_sheet.any():
-                col[: 2 * F].reshape(F, 2)[on_sheet] = sh.basis[on_sheet, a, :]
-            if on_cell.any():
-                col[2 * F:].reshape(-1, 3)[on_cell, a] = fill
-            cols.append(col)
-    return cols
+    ) + tuple(f"part:{p}:{a}" for p in parts for a in "xyz")
 
 
 def _remanence_dofs(model: Model) -> np.ndarray:
@@ -293,7 +259,7 @@ def right_hand_sides(vehicle: Vehicle, model: Model, parts=None) -> np.ndarray:
         b = circuit_field_per_ampere(circ, pts)  # (M, 3)
         cols.append(np.einsum("ri,ri->r", X, b[elem]))
     parts = remanence_parts(vehicle, model) if parts is None else parts
-    cols.extend(_part_remanence_columns(vehicle, model, parts))
+    cols.extend(part_remanence_columns(vehicle, model, parts))
     return np.stack(cols, axis=1)
 
 
