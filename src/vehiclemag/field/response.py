@@ -26,6 +26,7 @@ from vehiclemag.field.circuits import circuit_field_per_ampere
 from vehiclemag.field.discretize import Cells, Discretization, Model, Sheets
 from vehiclemag.field.solver import VehicleSolution, induced_field, solve_vehicle
 from vehiclemag.vehicle.description import Vehicle
+from vehiclemag.vehicle.remanence import carrier_names
 
 
 @dataclass(frozen=True)
@@ -180,6 +181,18 @@ def check_points_outside(vehicle: Vehicle, points_body_m, clearance_m: float = M
             )
 
 
+# --------------------------------------------------------------------------- caching
+
+
+def _source_hash(paths) -> str:
+    h = hashlib.sha256()
+    for path in paths:
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()
+
+
+@functools.lru_cache(maxsize=1)
 def physics_source_hash() -> str:
     """SHA-256 of the source of the magnetostatics (every module of ``vehiclemag.field``,
     and the materials): part of every solution and response cache key, so a change to the
@@ -188,16 +201,28 @@ def physics_source_hash() -> str:
     import vehiclemag.vehicle.materials
     from vehiclemag import field
 
-    h = hashlib.sha256()
-    paths = sorted(Path(field.__file__).parent.glob("*.py")) + [Path(vehiclemag.vehicle.materials.__file__)]
-    for path in paths:
-        h.update(path.name.encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()
+    return _source_hash(sorted(Path(field.__file__).parent.glob("*.py"))
+                        + [Path(vehiclemag.vehicle.materials.__file__)])
+
+
+@functools.lru_cache(maxsize=1)
+def remanence_source_hash() -> str:
+    """SHA-256 of :mod:`vehiclemag.vehicle.remanence` (how a car is drawn): part of the key of
+    every response of a car, not of the type's solution (which holds the draw's basis only:
+    the carriers, which its key names)."""
+    import vehiclemag.vehicle.remanence
+
+    return _source_hash([Path(vehiclemag.vehicle.remanence.__file__)])
 
 
 def _solution_key(vehicle: Vehicle, disc: Discretization) -> str:
-    return cache.make_key("solution", vehicle.content_hash, disc.as_dict(), physics_source_hash())
+    return cache.make_key("solution", vehicle.content_hash, disc.as_dict(), physics_source_hash(),
+                          list(carrier_names(vehicle.components)))
+
+
+def _instance_key(vehicle: Vehicle) -> str:
+    """The car's part of a response key ("" for the type)."""
+    return "" if vehicle.instance is None else vehicle.instance_key + remanence_source_hash()
 
 
 def _solution_arrays(sol: VehicleSolution) -> dict:
@@ -222,7 +247,9 @@ def _solution_from_arrays(vehicle: Vehicle, disc: Discretization, arrays: dict, 
 
 
 def vehicle_solution(vehicle: Vehicle, disc: Discretization = Discretization(), use_cache: bool = True) -> VehicleSolution:
-    """The solved vehicle, from the on-disk cache when a valid entry exists."""
+    """The solved vehicle type (every car of it: the part columns of
+    :meth:`VehicleSolution.for_instance`), from the on-disk cache when a valid entry exists.
+    The key is the type's (geometry, materials, discretization, code), not the car's."""
     key = _solution_key(vehicle, disc)
     if use_cache:
         hit = cache.load("solution", key)
@@ -241,10 +268,11 @@ def vehicle_solution(vehicle: Vehicle, disc: Discretization = Discretization(), 
 
 
 def response_from_solution(vehicle: Vehicle, sol: VehicleSolution, points_body_m) -> MountResponse:
-    """Equation (1) at points, from a solved vehicle."""
+    """Equation (1) at points, from a solved vehicle type: the hard iron is that of the car
+    ``vehicle.instance`` (its drawn remanence combined from the solution's part columns)."""
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    f = induced_field(sol, pts)  # (P, 3, columns)
+    f = induced_field(sol.for_instance(vehicle.instance), pts)  # (P, 3, base columns)
     W = np.eye(3)[None] + f[:, :, 0:3]
     b = f[:, :, 3]
     K = len(vehicle.circuits)
@@ -264,7 +292,8 @@ def mount_response(vehicle: Vehicle, points_body_m, disc: Discretization = Discr
     """
     pts = np.atleast_2d(np.asarray(points_body_m, dtype=float))
     check_points_outside(vehicle, pts)
-    key = cache.make_key("response", vehicle.content_hash, disc.as_dict(), physics_source_hash(), pts)
+    key = cache.make_key("response", vehicle.content_hash, _instance_key(vehicle), disc.as_dict(),
+                         physics_source_hash(), list(carrier_names(vehicle.components)), pts)
     if use_cache:
         hit = cache.load("response", key)
         if hit is not None:

@@ -8,6 +8,7 @@ from vehiclemag.drive import defaults
 from vehiclemag.apps.commands import _args
 from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
+from vehiclemag.vehicle.description import PRESET_DEFAULT, vehicle_seed
 
 
 def register(sub) -> None:
@@ -21,6 +22,9 @@ def register(sub) -> None:
                    help="lon/lat [deg] of the origin of a --net without projection")
     p.add_argument("--vehicle", metavar="V", default=defaults.DEFAULT_VEHICLE,
                    help=f"preset or TOML file (default {defaults.DEFAULT_VEHICLE}); 'none' for free space")
+    p.add_argument("--vehicle-seed", metavar="K", type=vehicle_seed, default=PRESET_DEFAULT,
+                   help="car K of the vehicle type: the remanence drawn for its steel (docs/remanence.md), or "
+                        "'type' for none; default car 0 of a preset, else the file's [remanence].instance or the type")
     p.add_argument("--mount", metavar="M", default=defaults.DEFAULT_MOUNT,
                    help=f"mount preset or POINT:ORIENTATION (default {defaults.DEFAULT_MOUNT}; see `vehiclemag mounts`)")
     p.add_argument("--sensor", metavar="NAME", default=defaults.DEFAULT_SENSOR,
@@ -46,6 +50,7 @@ def register(sub) -> None:
 def run(args) -> int:
     from vehiclemag.chain import DriveChain
     from vehiclemag.drive import scenarios, sumo
+    from vehiclemag.vehicle.description import resolve_vehicle
 
     if args.net:
         sc = scenarios.from_files(args.net, args.routes, ego_id=args.ego, anchor=args.anchor)
@@ -53,7 +58,8 @@ def run(args) -> int:
         if args.routes or args.anchor or args.ego:
             raise InputError("--routes/--anchor/--ego go with --net, not with --scenario")
         sc = scenarios.get(args.scenario or defaults.DEFAULT_SCENARIO)
-    chain = DriveChain(vehicle=None if args.vehicle.lower() == "none" else args.vehicle, mount=args.mount,
+    vehicle = None if args.vehicle.lower() == "none" else resolve_vehicle(args.vehicle, args.vehicle_seed)
+    chain = DriveChain(vehicle=vehicle, mount=args.mount,
                        scenario=sc, sensor=args.sensor, duration_s=args.duration, rate_hz=args.rate,
                        seed=args.seed, currents=args.currents, traffic=not args.no_traffic,
                        traffic_vehicle=args.traffic_vehicle,
