@@ -17,3 +17,7 @@ class GeometryError(InputError):
 
 class CacheError(VehiclemagError):
     """A cache entry that is corrupt or stale (callers recompute)."""
+
+
+class ThinSolidWarning(UserWarning):
+    """A solid part the voxel grid does not resolve (its cells miss part of its volume)."""

@@ -25,6 +25,7 @@ All cell data are in the body frame [m, T].
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import asdict, dataclass
 from functools import cached_property
 
@@ -32,8 +33,9 @@ import numpy as np
 import trimesh
 from scipy import sparse
 
-from vehiclemag.errors import InputError
+from vehiclemag.errors import InputError, ThinSolidWarning
 from vehiclemag.field.cell_overlaps import OverlapReport, resolve_overlaps
+from vehiclemag.field.solid_fill import cell_fill
 from vehiclemag.frames import MU0
 from vehiclemag.vehicle.description import Component, Vehicle
 
@@ -315,36 +317,104 @@ def mount_refine(v, f, mounts_m, disc: Discretization):
                                                   disc.mount_min_edge_m))
 
 
+#: cells filled less than this are left out (their volume is below the sub-sampling's resolution)
+MIN_FILL = 0.02
+#: a solid is thin (its cells get their filled volume) when its thinnest axis holds this many cells or fewer
+THIN_LAYERS = 2
+
+
 def solid_cells(component: Component, pitch_m: float, min_cells: int):
     """Cells of a solid component: (center, dims, axes), body frame.
 
     A regular grid in the part's own frame that tiles its bounding box exactly: along each
     axis ``ceil(extent / pitch)`` cells (finer until the part has ``min_cells`` cells),
     each ``extent / count`` long, so no cell reaches past the box (a 90 mm battery block
-    on a 80 mm grid of cubes reached 35 mm past both faces, through the tray under it);
-    a cell exists where its centre is inside the mesh. The cells are cuboids with sides
-    within a factor 2 of each other (one layer as thick as the part along an axis thinner
-    than the pitch: a magnet plate, a brake disc)."""
+    on a 80 mm grid of cubes reached 35 mm past both faces, through the tray under it).
+    A part whose principal axes are turned against its frame (a tilted plate) is gridded
+    along them instead when that shrinks its box (:func:`grid_frame`).
+
+    A thin part, whose thickness holds at most ``THIN_LAYERS`` cells (a plate, a brake disc,
+    a magnet), keeps every cell it fills, with the volume it fills there: integrated
+    exactly through the thickness (:mod:`vehiclemag.field.solid_fill`), it shrinks the
+    cell through the thickness, and the shrunk cell sits on the centroid of that volume.
+    Keeping only the cells whose centre is inside lost its rim and kept full-height cells
+    where it tapers: a 2 %-thick steel spheroid's moment came out +22 % / +56 % (in-plane /
+    perpendicular field) of the exact one, -40 % / +229 % turned 30 degrees in its frame;
+    now +22 % / -0.5 %, turned or not (tests/test_thin_parts.py). Thicker parts keep the
+    cells whose centre is inside: shrinking their boundary cells (along the axis the inside
+    part lies off-centre) opens gaps between neighbours, and a mu_r 1001 sphere's moment at
+    1,184 cells went from +7 % to +15 %."""
+    R_frame = grid_frame(component.mesh_component)
     mesh = component.mesh_component
+    if R_frame is not None:
+        mesh = trimesh.Trimesh(mesh.vertices @ R_frame, mesh.faces, process=False)
     volume = float(mesh.volume)
     pitch = min(pitch_m, (volume / min_cells) ** (1.0 / 3.0))
     lo, hi = mesh.bounds
     for _ in range(8):
         counts = np.maximum(1, np.ceil((hi - lo) / pitch - 1e-9).astype(int))
         step = (hi - lo) / counts
-        axes_1d = [lo[k] + (np.arange(counts[k]) + 0.5) * step[k] for k in range(3)]
-        grid = np.stack(np.meshgrid(*axes_1d, indexing="ij"), axis=-1).reshape(-1, 3)
-        inside = grid[mesh.contains(grid)]
-        if len(inside) >= min_cells:
+        thin = int(np.lexsort((step, counts))[0])  # the axis with the fewest cells
+        if counts[thin] <= THIN_LAYERS:
+            fill = cell_fill(mesh, lo, step, counts)
+            kept = np.flatnonzero(fill.fraction >= MIN_FILL)
+        else:
+            grid = np.stack(np.meshgrid(*[lo[k] + (np.arange(counts[k]) + 0.5) * step[k] for k in range(3)],
+                                        indexing="ij"), axis=-1).reshape(-1, 3)
+            fill, kept = None, np.flatnonzero(mesh.contains(grid))
+        if len(kept) >= min_cells:
             break
         pitch /= 1.5
-    if len(inside) == 0:
+    if len(kept) == 0:
         raise InputError(f"component {component.name!r}: solid too thin to voxelize")
-    R = component.R_body_from_component.as_matrix()
-    center = inside @ R.T + component.position_body_m
-    dims = np.broadcast_to(step, (len(inside), 3)).copy()
-    axes = np.broadcast_to(R, (len(inside), 3, 3)).copy()
+    idx = np.stack(np.unravel_index(kept, counts), axis=1)
+    cell_lo = lo + idx * step
+    dims = np.broadcast_to(step, (len(kept), 3)).copy()
+    local = cell_lo + step / 2
+    if fill is not None:
+        # each cell shrunk through the thickness to the volume it holds, placed on the
+        # centroid of that volume (shrinking there opens no gap between neighbours)
+        dims[:, thin] = fill.fraction[kept] * step[thin]
+        half = dims[:, thin] / 2
+        local[:, thin] = np.clip(fill.centroid[kept, thin], cell_lo[:, thin] + half,
+                                 cell_lo[:, thin] + step[thin] - half)
+    R_grid = component.R_body_from_component.as_matrix()
+    if R_frame is not None:
+        local = local @ R_frame.T
+        R_grid = R_grid @ R_frame
+    center = local @ component.R_body_from_component.as_matrix().T + component.position_body_m
+    axes = np.broadcast_to(R_grid, (len(kept), 3, 3)).copy()
+    resolved = float(dims.prod(axis=1).sum()) / volume
+    if abs(resolved - 1.0) > (THIN_VOLUME_TOL if fill is not None else VOLUME_TOL):
+        warnings.warn(ThinSolidWarning(
+            f"component {component.name!r}: its cells hold {100 * resolved:.0f} % of its volume on a "
+            f"{1e3 * step.min():.0f}-{1e3 * step.max():.0f} mm grid, which does not resolve it (walls or "
+            "ribs thinner than the cells); refine Discretization.solid_pitch_m"), stacklevel=2)
     return center, dims, axes
+
+
+#: |cell volume / mesh volume - 1| above which a solid counts as unresolved (warned): a thin
+#: part's cells hold its volume up to the sampling across the rays; a thicker part's staircase
+#: of whole cells misses it by up to ~20 % on coarse grids (a sphere on 136 cells)
+THIN_VOLUME_TOL = 0.05
+VOLUME_TOL = 0.25
+#: a part is gridded along its principal axes when that box is this much smaller
+PRINCIPAL_BOX_GAIN = 0.8
+
+
+def grid_frame(mesh: trimesh.Trimesh):
+    """Rotation (3, 3), columns = grid axes in the part's frame, when the part's principal
+    axes of inertia give a bounding box below ``PRINCIPAL_BOX_GAIN`` times its own (a plate
+    tilted in its frame, whose own box is mostly air); None otherwise (a part modelled along
+    its axes, a cube, a sphere: the frame stays, and so do their cells)."""
+    box = np.prod(np.ptp(mesh.vertices, axis=0))
+    vec = np.array(mesh.principal_inertia_vectors, dtype=float).T  # columns
+    if not np.all(np.isfinite(vec)) or abs(abs(np.linalg.det(vec)) - 1) > 1e-6:
+        return None
+    if np.linalg.det(vec) < 0:
+        vec[:, 2] *= -1
+    turned = np.prod(np.ptp(mesh.vertices @ vec, axis=0))
+    return vec if turned < PRINCIPAL_BOX_GAIN * box else None
 
 
 def contains_body(component: Component, points_body_m) -> np.ndarray:
