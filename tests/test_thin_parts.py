@@ -131,9 +131,13 @@ def test_long_tube_transverse_shielding(mu_r, tol):
     Measured with the uniform element (one collocation point per triangle), equilateral
     near the middle (``graded_tube``), error against the sheet limit at 12 / 24 triangles
     around (1,728 / 5,184 unknowns at 2 m): mu_r 300: +4.2 / -1.5 %; mu_r 1000: +9.0 / -7.5 %.
-    The error changes sign between 12 and 24: no convergence order can be read off it,
+    On the 1 m tube at 12 / 24 / 48 around (1,344 / 4,224 / 13,440 unknowns), mu_r 300:
+    +4.5 / -1.2 / -1.5 %: the error changes sign and then stalls, no convergence order can
+    be read off it (the uniform element tested by a 6-point average over each triangle
+    instead of at its centroid, a Galerkin-like probe, is worse: +29 % / +104 % at mu_r
+    300 / 1000, 12 around),
     and it depends on the triangles' shape (24 around on a 0.6 m tube: +0.55 % with
-    equilateral triangles, -3.6 % with 2:1 long ones; -6.6 % 4:1). The issue's target
+    equilateral triangles, -3.6 % with 2:1 long ones; -6.6 % with 4:1 ones on a 1.2 m tube). The issue's target
     (1 % at mu_r 300, 3 % at 1000, 24 around) is not met at mu_r 1000. Asserted: the
     12-around tube within ``tol`` (5 % / 10 %) at the centre and 50 mm off it along the axis,
     above the sheet limit there (the 12-gon shields less), and B_in 50 mm off the centre
@@ -277,3 +281,18 @@ def test_unresolved_thin_solid_warns():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ThinSolidWarning)
         discretize(vehicle([component("plate", plate, mu_r=300.0)]), Discretization())
+
+
+@pytest.mark.parametrize("pitch, tol", [(0.03, 0.015), (0.011, 0.001)])
+def test_thin_cells_hold_the_parts_volume(pitch, tol):
+    """A brake-disc-like annulus (r 0.03-0.1 m, 20 mm thick: one or two layers) keeps cells
+    holding its volume (measured 1.2 % / 0.03 % above at pitch 30 / 11 mm, from the
+    sampling across the thickness rays; the cells whose centre is inside held 8.0 % less /
+    1.4 % more), with their volume's centroid on the part's (1e-9 m: no random jitter)."""
+    from vehiclemag.field.discretize import solid_cells
+
+    ring = trimesh.creation.annulus(r_min=0.03, r_max=0.1, height=0.02)
+    c, d, _ = solid_cells(component("disc", ring, mu_r=300.0), pitch, 8)
+    vol = np.prod(d, axis=1)
+    assert abs(vol.sum() / ring.volume - 1) < tol
+    np.testing.assert_allclose((c * vol[:, None]).sum(0) / vol.sum(), ring.center_mass, atol=1e-9)

@@ -7,10 +7,12 @@
   rejected: squares of a triangle's area do not tile a curved sheet, the charges
   at their mismatched faces do not cancel, and a mu_r = 300 spherical shell's
   shielding factor came out 2-3x wrong at 1,280 cells (see the README).
-* Solids (watertight volumes) are voxelized in their own frame on a regular grid
-  that tiles the part's bounding box, about ``solid_pitch_m`` apart (finer for small
-  parts, so each has at least ``min_solid_cells``; one layer as thick as the part
-  along an axis thinner than the pitch: a magnet plate, a brake disc); iron in a
+* Solids (watertight volumes) are voxelized in their own frame (or along their principal
+  axes, when they are turned in it) on a regular grid that tiles the part's bounding
+  box, about ``solid_pitch_m`` apart (finer for small parts, so each has at least
+  ``min_solid_cells``; one layer as thick as the part along an axis thinner than the
+  pitch: a magnet plate, a brake disc, whose cells then hold the volume the part fills
+  in them, :func:`solid_cells`); iron in a
   magnet's field gets its own finer grid (``magnet_iron_pitch_m``). The cells tile
   exactly (faces of neighbours coincide, so their surface charges cancel: cubes
   scaled to the mesh volume would leave gaps or overlaps whose charges spoil the
