@@ -18,6 +18,7 @@ defaults and resolves paths relative to the configuration file.
 
 from __future__ import annotations
 
+import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable

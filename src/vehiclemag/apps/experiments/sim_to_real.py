@@ -228,8 +228,8 @@ def _drive_arrays(log) -> dict:
 
 
 def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
-    from vehiclemag.apps.experiments import _drive
     from vehiclemag.apps.experiments._progress import Progress
+    from vehiclemag.chain import DriveChain, traffic_model_of
     from vehiclemag.drive.circles import circle_trajectory, with_road_tilt
     from vehiclemag.field.response import response_from_solution, vehicle_solution
     from vehiclemag.sensing.disturbances import DEFAULT_CURRENTS
@@ -240,7 +240,8 @@ def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
     mount = resolve_mount(p["mount"])
     suite = _suite(p["sensor"], p["gnss_rate_hz"])
     drive_traj = with_road_tilt(
-        _drive.trajectory(p["scenario"], duration_s=p["drive_s"], rate_hz=p["rate_hz"], seed=seed),
+        DriveChain(vehicle=None, scenario=p["scenario"], duration_s=p["drive_s"], rate_hz=p["rate_hz"],
+                   seed=seed).trajectory(),
         grade_sigma_deg=p["grade_sigma_deg"], grade_length_m=p["grade_length_m"], crossfall_deg=p["crossfall_deg"],
         crossfall_sigma_deg=p["crossfall_sigma_deg"], crossfall_length_m=50.0, seed=seed)
     rows = []
@@ -249,7 +250,7 @@ def simulated_rows(p: dict, seed: int, quiet: bool) -> list[dict]:
         for vname in p["vehicles"]:
             vtype = resolve_vehicle(vname, instance=None)
             sol = vehicle_solution(vtype)
-            traffic = _drive.traffic_model(vtype) if p["traffic"] else None
+            traffic = traffic_model_of(vtype) if p["traffic"] else None
             point = [mount.position_body_m(vtype)]
             for car_seed in range(p["cars_per_vehicle"]):
                 car = vtype.with_instance(car_seed)
