@@ -352,7 +352,9 @@ def solve_vehicle(vehicle: Vehicle, disc: Discretization = Discretization(), mod
     check_budget(model, vehicle.name)
     parts = remanence_parts(vehicle, model)
     rhs = right_hand_sides(vehicle, model, parts)
-    x = solve_operator(model, disc.near_ratio, rhs, disc.magnet_average_ratio)
+    n_base = rhs.shape[1] - 3 * len(parts)  # uniform x/y/z, remanent, circuits; then 3 per part
+    tol = np.r_[np.full(n_base, REFINE_TOL), np.full(rhs.shape[1] - n_base, REFINE_TOL_PART_REMANENCE)]
+    x = solve_operator(model, disc.near_ratio, rhs, disc.magnet_average_ratio, tol=tol)
     check_finite_solution(x, model, vehicle.name)
     return VehicleSolution(
         vehicle_name=vehicle.name,
@@ -404,10 +406,14 @@ def lu_solve_transposed(lu, rhs: np.ndarray) -> np.ndarray:
 #: relative residual at which the mixed-precision refinement stops (float64 round-off level)
 REFINE_TOL = 1e-12
 REFINE_MAX_ITER = 10
+#: relative residual of the steel parts' unit remanence columns: a car's hard iron is a draw
+#: of order sigma_T times these columns, so 1e-9 of them is far below any other error, and
+#: these ~3 columns per steel part would otherwise dominate the refinement's cost
+REFINE_TOL_PART_REMANENCE = 1e-9
 
 
 def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
-                   average_ratio: float = Discretization.magnet_average_ratio) -> np.ndarray:
+                   average_ratio: float = Discretization.magnet_average_ratio, tol=None) -> np.ndarray:
     """Solve equation (1), ``(I - X F) x = rhs`` (rhs (n, k)), to float64 accuracy, with
     the sheets' couplings to magnets within ``average_ratio`` triangle sizes averaged over
     the triangles (:mod:`vehiclemag.field.magnet_averaging`; 0: centroid collocation).
@@ -419,8 +425,10 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
     (:func:`apply_operator`), until the residual is below ``REFINE_TOL`` relative; each
     step gains ``~cond(A) · 6e-8``. Peak memory is the float32 matrix, 4 bytes per
     entry. If the refinement does not converge in ``REFINE_MAX_ITER`` steps (cond(A)
-    near 1e7) the float64 operator is assembled and LU-factored instead."""
+    near 1e7) the float64 operator is assembled and LU-factored instead. ``tol``: the relative
+    residual per column (default ``REFINE_TOL``); a column stops being refined once it meets it."""
     rhs = np.asarray(rhs, float)
+    tol = REFINE_TOL if tol is None else tol
     vec = rhs.ndim == 1
     b = rhs[:, None] if vec else rhs
     # A is C-ordered, so A.T is a Fortran-ordered view LAPACK factors in place;
@@ -436,11 +444,15 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
 
     x = solve32(b)
     norm_b = np.maximum(np.linalg.norm(b, axis=0), np.finfo(float).tiny)
+    tol = np.broadcast_to(np.asarray(tol, float), norm_b.shape)
+    active = np.arange(b.shape[1])  # columns still refined: each residual costs a matrix-free product
     for _ in range(REFINE_MAX_ITER):
-        r = b - apply_operator(model, near_ratio, x, near, correction)
-        if np.all(np.linalg.norm(r, axis=0) <= REFINE_TOL * norm_b):
+        r = b[:, active] - apply_operator(model, near_ratio, x[:, active], near, correction)
+        done = np.linalg.norm(r, axis=0) <= tol[active] * norm_b[active]
+        if done.all():
             return x[:, 0] if vec else x
-        x += solve32(r)
+        active, r = active[~done], r[:, ~done]
+        x[:, active] += solve32(r)
     lu32 = None  # free it before the float64 operator
     a64 = assemble_operator(model, near_ratio, near=near, correction=correction)
     lu = lu_factor_in_place(a64.T)
