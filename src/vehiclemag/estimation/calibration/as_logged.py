@@ -63,7 +63,10 @@ class AsLoggedCalibrator(Calibrator):
         params = {"horizontal_centre_T": centre, "horizontal_radius_T": r_h}
         from dataclasses import replace
 
-        status, why = replace(self.rules, min_heading_coverage_refuse=0.0, min_heading_coverage_flag=0.0).judge(diag)
+        # a calibrated field has the model's magnitude: a radius off by more than the flag
+        # threshold is a field the log did not calibrate (a refusal, not a flag)
+        status, why = replace(self.rules, min_heading_coverage_refuse=0.0, min_heading_coverage_flag=0.0,
+                              max_radius_error_refuse=self.rules.max_radius_error_flag).judge(diag)
         off = float(np.hypot(*centre))
         covered = diag.heading_coverage >= self.rules.min_heading_coverage_refuse
         if covered and r_h > 0 and off > self.max_centre_fraction * r_h:
