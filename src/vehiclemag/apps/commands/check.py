@@ -10,7 +10,7 @@ import os
 import sys
 from pathlib import Path
 
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
 
 
@@ -48,12 +48,7 @@ def run(args) -> int:
     cals = tuple(args.calibrator or suite.calibrators)
     for c in cals:  # a typo fails now, with its message, not in every worker
         load_calibrator(c)
-    if args.junit:
-        out = Path(args.junit)
-        if out.is_dir():
-            raise InputError(f"--junit {out}: is a folder, expected a file name")
-        if not out.parent.is_dir():
-            raise InputError(f"--junit {out}: folder {out.parent} does not exist")
+    check_output_file(args.junit, "--junit", inputs=[suite.path])
     n_jobs = len(jobs(suite, cals))
     workers = _workers(args.workers) if args.workers is not None else min(os.cpu_count() or 1, n_jobs)
 

@@ -57,7 +57,7 @@ def run(args) -> int:
     if args.train_format and not args.train_log:
         raise InputError("--train-format goes with --train-log")
     if args.headings:
-        _check_writable(args.headings)
+        _check_writable(args.headings, inputs=[args.log, args.train_log])
     log = load_log(args.log, format=args.format, options=log_options(args))
     train = load_log(args.train_log, format=args.train_format) if args.train_log else None
     methods = args.methods
@@ -90,12 +90,12 @@ def run(args) -> int:
     return 0
 
 
-def _check_writable(path) -> None:
+def _check_writable(path, inputs) -> None:
     """Fail before the evaluation, not after it, when the headings file cannot be written."""
     from pathlib import Path
 
-    p = Path(path)
-    if p.suffix.lower() != ".parquet":
+    from vehiclemag.apps.commands._output import check_output_file
+
+    if Path(path).suffix.lower() != ".parquet":
         raise InputError(f"--headings {path}: expected a .parquet file name")
-    if not p.parent.is_dir():
-        raise InputError(f"--headings {path}: folder {p.parent} does not exist")
+    check_output_file(path, "--headings", inputs=[i for i in inputs if i])

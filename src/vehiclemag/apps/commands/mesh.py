@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vehiclemag.apps.commands._output import add_json_flag, print_json
+from vehiclemag.apps.commands._output import add_json_flag, check_output_file, print_json
 from vehiclemag.errors import InputError
 
 
@@ -63,14 +63,11 @@ def run_simplify(args) -> int:
     from vehiclemag.vehicle.mesh_tools import read_mesh, simplify
 
     src, out = Path(args.file), Path(args.out)
-    if out.is_dir():
-        raise InputError(f"--out {out}: is a folder, expected a mesh file name")
-    if not out.parent.is_dir():
-        raise InputError(f"--out {out}: folder {out.parent} does not exist")
     if out.resolve() == src.resolve():
         raise InputError(f"--out {out}: is the input file; write the decimated mesh elsewhere")
     if not out.suffix:
         raise InputError(f"--out {out}: needs a file extension (.stl, .obj, .ply) to choose the format")
+    check_output_file(out, "--out")
     result = simplify(read_mesh(src), args.target_edge, args.scale)
     try:
         result.mesh.export(out)

@@ -117,10 +117,8 @@ def _write_input(path: Path, cols: dict, fmt: str) -> None:
 class ExternalCalibrator(Calibrator):
     """Runs an external program through the file protocol (module docstring)."""
 
-    #: as :class:`~vehiclemag.estimation.calibration.user.FunctionCalibrator`: a 3x3 map in the sensor frame
-    _tags = CalibratorTags(geometry="3d")
-
     def tags(self) -> CalibratorTags:
+        """A 3x3 map in the sensor frame, as a function's; the program's needs as declared."""
         return CalibratorTags(geometry="3d", needs_gnss="gnss" in self.needs, needs_gyro="gyro" in self.needs)
 
     def __init__(self, *, command=(), name: str = "external", needs=(), file_format: str = "csv",
