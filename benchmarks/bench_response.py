@@ -7,10 +7,11 @@ Then the throughput of evaluating a MountResponse for 10^6 (Earth field, current
 samples. Targets: <= 60 s and <= 4 GiB per preset; >= 1e7 samples/s.
 
 Run: python benchmarks/bench_response.py [--presets hatchback,sedan,ev] [--thin-rim-levels N]
-[--sheet-element NAME]
+[--sheet-element NAME] [--plate-cells]
 The cache is bypassed (a fresh solve is measured). ``--thin-rim-levels`` measures the opt-in
 rim grading of thin solids (``Discretization.thin_rim_levels``; default 0, the default
-discretization); ``--sheet-element`` another sheet element (``Discretization.sheet_element``).
+discretization); ``--sheet-element`` another sheet element (``Discretization.sheet_element``); ``--plate-cells``
+the permeable plates' own grids (``Discretization.plate_cells``).
 Each mount's W (soft iron, 3x3) and b (hard iron of the preset's car, uT) are in the rows, for
 comparing discretizations.
 """
@@ -26,7 +27,7 @@ import time
 import numpy as np
 
 
-def _one_preset(name: str, thin_rim_levels: int, sheet_element: str, queue) -> None:
+def _one_preset(name: str, thin_rim_levels: int, sheet_element: str, plate_cells: bool, queue) -> None:
     from vehiclemag.field.discretize import Discretization
     from vehiclemag.field.response import cabin_grid, response_from_solution, vehicle_solution
     from vehiclemag.vehicle.description import resolve_vehicle
@@ -34,7 +35,7 @@ def _one_preset(name: str, thin_rim_levels: int, sheet_element: str, queue) -> N
     t0 = time.perf_counter()
     veh = resolve_vehicle(name)
     t_load = time.perf_counter() - t0
-    disc = Discretization(thin_rim_levels=thin_rim_levels, sheet_element=sheet_element)
+    disc = Discretization(thin_rim_levels=thin_rim_levels, sheet_element=sheet_element, plate_cells=plate_cells)
     t0 = time.perf_counter()
     sol = vehicle_solution(veh, disc, use_cache=False)
     t_solve = time.perf_counter() - t0
@@ -49,6 +50,7 @@ def _one_preset(name: str, thin_rim_levels: int, sheet_element: str, queue) -> N
         "preset": name,
         "thin_rim_levels": thin_rim_levels,
         "sheet_element": sheet_element,
+        "plate_cells": plate_cells,
         "elements": sol.model.n_elements,
         "sheet_triangles": len(sol.model.sheets),
         "solid_cells": len(sol.model.cells),
@@ -96,12 +98,13 @@ def main() -> None:
     ap.add_argument("--presets", default="hatchback,sedan,ev")
     ap.add_argument("--thin-rim-levels", type=int, default=0, help="Discretization.thin_rim_levels (default 0)")
     ap.add_argument("--sheet-element", default="uniform", help="Discretization.sheet_element (default uniform)")
+    ap.add_argument("--plate-cells", action="store_true", help="Discretization.plate_cells (default off)")
     args = ap.parse_args()
     ctx = mp.get_context("spawn")
     rows = []
     for name in args.presets.split(","):
         q = ctx.Queue()
-        p = ctx.Process(target=_one_preset, args=(name, args.thin_rim_levels, args.sheet_element, q))
+        p = ctx.Process(target=_one_preset, args=(name, args.thin_rim_levels, args.sheet_element, args.plate_cells, q))
         p.start()
         rows.append(q.get())
         p.join()

@@ -577,3 +577,88 @@ def test_thin_spheroid_rim_graded_moment():
         err, _ = _spheroid_moment_errors(aspect, 300.0, 0.0, Discretization(thin_rim_levels=2))
         assert 0 < err[0] < min(bound, plain[0]), (aspect, err, plain)
         assert abs(err[1]) < 0.01, (aspect, err)
+
+
+def test_plate_counts_follow_the_thickness():
+    """``plate_counts``: a 0.2 x 0.12 m plate at the default pitch (volume / 8 cells, cube
+    root) gets columns at most 2.5 thicknesses and 1/8 of 0.12 m apart and layers at most
+    half that pitch thick: 1 % 40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3
+    (the docstring's table, by hand from the three limits)."""
+    from vehiclemag.field.solid_grid import plate_counts
+
+    expected = {0.01: (40, 24, 1), 0.02: (20, 12, 1), 0.05: (14, 8, 2), 0.10: (14, 8, 3)}
+    for frac, want in expected.items():
+        ext = np.array([0.2, 0.12, 0.2 * frac])
+        pitch = min(0.08, (np.prod(ext) / 8) ** (1 / 3))
+        assert tuple(plate_counts(ext, 2, pitch)) == want, frac
+
+
+def test_plate_cells_tile_the_plate_and_are_averaged():
+    """``Discretization(plate_cells=True)``: a 5 %-thick steel plate's cells hold its volume
+    to 1e-9, lie in two layers, are graded toward the rim (sides 2**2 = 4 times narrower
+    there than inside) and answer the averaged field; a chi 0.1 magnet plate of the same
+    shape keeps the default cells (the scheme is for permeable parts, which the rim's
+    charge governs)."""
+    plate = trimesh.creation.box(extents=(0.2, 0.12, 0.01))
+    m = discretize(vehicle([component("p", plate, mu_r=300.0)]), Discretization(plate_cells=True)).cells
+    assert abs(m.volume_m3.sum() / (0.2 * 0.12 * 0.01) - 1) < 1e-9
+    assert np.allclose(np.unique(np.round(m.center_m[:, 2], 6)), [-0.0025, 0.0025])
+    assert np.isclose(m.dims_m[:, 0].max() / m.dims_m[:, 0].min(), 4.0)
+    assert m.averaged.all()
+    magnet = vehicle([component("m", plate, mu_r=1.1, remanence_T=(0.0, 0.0, 1.2))])
+    plain = discretize(magnet, Discretization()).cells
+    opt = discretize(magnet, Discretization(plate_cells=True)).cells
+    assert len(opt) == len(plain) and not opt.averaged.any()
+
+
+#: (thickness / width, mu_r): the reference moment (in-plane, perpendicular) mu0 m / (V B0)
+#: of the 0.2 x 0.12 m plate, from benchmarks/bench_thin_plates.py (results_thin_plates.json):
+#: the averaged test on 2,160 cells, 4 layers, columns cosine-graded toward the rim (6.7 mm
+#: mean); on the 2 % plate 50.53 / 51.04 / 51.01 at 10 / 6.7 / 5 mm, 51.09 with 8 layers, and
+#: the flux sheet element 51.14 (an independent discretization): good to ~0.3 %
+PLATE_REFERENCE = {(0.02, 300.0): (51.042, 1.0977), (0.10, 300.0): (15.340, 1.3990),
+                   (0.05, 1000.0): (27.312, 1.2229)}
+
+
+@pytest.mark.parametrize("frac, mu_r", sorted(PLATE_REFERENCE))
+def test_plate_cells_moment_within_three_percent(frac, mu_r):
+    """Issue 20's thin-solid target on square-edged plates: with ``plate_cells`` the moment
+    within 3 % of ``PLATE_REFERENCE`` in-plane and perpendicular. Measured (signed, in-plane /
+    perpendicular): 2 % mu_r 300 -2.1 / -0.7 % (792 cells), 10 % mu_r 300 -0.3 / -0.45 %
+    (1,452), 5 % mu_r 1000 -0.26 / -0.58 % (968); the default cells +6.8 / -4.0 % (54),
+    -6.4 / -8.0 % (24), +0.3 / -7.1 % (28): the test fails on the default for the 2 % plate.
+    The averaged test is a lower bound of the moment, so the errors are at most a little
+    above 0 (the reference's own ~0.3 %)."""
+    w, t = 0.2, 0.2 * frac
+    veh = vehicle([component("plate", trimesh.creation.box(extents=(w, 0.6 * w, t)), mu_r=mu_r)])
+    V = w * 0.6 * w * t
+    ref = PLATE_REFERENCE[frac, mu_r]
+    sol = solve_vehicle(veh, Discretization(plate_cells=True))
+    got = (sol.moment_Am2(np.array([1.0, 0.0, 0.0]))[0] * MU0 / V, sol.moment_Am2(np.array([0.0, 0.0, 1.0]))[2] * MU0 / V)
+    err = np.array(got) / ref - 1
+    assert np.all(np.abs(err) < 0.03) and np.all(err < 0.005), err
+    if frac == 0.02:
+        plain = solve_vehicle(veh, Discretization()).moment_Am2(np.array([1.0, 0.0, 0.0]))[0] * MU0 / V
+        assert plain / ref[0] - 1 > 0.03, plain
+
+
+def test_plate_cells_rejects_a_non_boolean():
+    with pytest.raises(Exception, match="plate_cells"):
+        Discretization(plate_cells="yes")
+
+
+def test_plate_cells_ring_and_spheroid():
+    """``plate_cells`` on the brake-disc-like ring of ``test_thin_disc_rim_graded_moment``
+    (reference 12.33 / 1.312 +- 0.5 %) and on the 2 %-thick flat spheroid (exact, Stoner's
+    factors), mu_r 150 / 300. Measured: ring -1.6 / -0.8 % on 544 cells (default 36 cells:
+    +28.7 / -10.7 %); spheroid -7.6 / +0.1 % on 828 cells (default +21.9 / -0.5 %): its tapered
+    rim steps in thickness from column to column, a body with a larger in-plane demagnetizing
+    factor, whose moment the averaged test approaches from below (not met: 3 % on plates
+    with square edges only). Asserted: ring within 3 % both ways; spheroid perpendicular
+    within 1 %, in-plane below the exact and above -10 %."""
+    ring = trimesh.creation.annulus(r_min=0.03, r_max=0.128, height=0.022, sections=64)
+    sol = solve_vehicle(vehicle([component("disc", ring, mu_r=150.0)]), Discretization(plate_cells=True))
+    got = np.array([sol.moment_Am2(a) @ a for a in np.eye(3)[[0, 2]]]) * MU0 / ring.volume
+    assert np.all(np.abs(got / np.array(DISC_REFERENCE) - 1) < 0.03), got
+    err, _ = _spheroid_moment_errors(0.02, 300.0, 0.0, Discretization(plate_cells=True))
+    assert abs(err[1]) < 0.01 and -0.10 < err[0] < 0.0, err

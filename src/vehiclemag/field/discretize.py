@@ -122,6 +122,16 @@ class Discretization:
         :mod:`vehiclemag.field.sheet_flux`), the shells' meshes made conforming first: a long
         tube's centre at 24 triangles around within 0.3 % of the sheet limit at mu_r 300 and
         1000, where the others are off by up to 13 %.
+    plate_cells : permeable plate-like solids (a brake disc, a steel plate; at most
+        ``PLATE_RATIO`` as thick as wide) on a grid of their own
+        (:func:`~vehiclemag.field.solid_grid.plate_counts`: in-plane pitch from the
+        thickness, layers through it), graded toward the rim (at least
+        ``PLATE_RIM_LEVELS``) and tested averaged: a 1-10 %-thick plate's moment within
+        2.1 % in-plane and 0.7 % perpendicular (benchmarks/bench_thin_plates.py), where the
+        default cells are off by up to +9.7 % in-plane and -8.1 % perpendicular; a
+        brake-disc-like ring -1.6 / -0.8 % on 544 cells (default 36: +28.7 / -10.7 %); a flat
+        spheroid's tapered rim still -7.6 / -6.1 / -2.8 % in-plane at 2 / 5 / 10 %. Off by default: it doubles the presets'
+        unknowns (their brake discs and drums; docs/validation.md).
     free_edge_levels : the shells' triangles with a corner on a free edge split (1 -> 4)
         that many times, the meshes made conforming (:func:`~vehiclemag.field.sheet_meshing.free_edge_split`):
         a thin permeable sheet's magnetization turns parallel to a free edge within a layer
@@ -151,6 +161,7 @@ class Discretization:
     magnet_average_ratio: float = 4.0
     average_thin_cells: bool = False
     thin_rim_levels: int = 0
+    plate_cells: bool = False
     sheet_element: str = "uniform"
     free_edge_levels: int = 0
     focus_points_m: tuple = ()
@@ -168,6 +179,8 @@ class Discretization:
             raise InputError(f"Discretization.thin_rim_levels must be an integer 0-6, got {self.thin_rim_levels!r}")
         if not (isinstance(self.free_edge_levels, (int, np.integer)) and 0 <= self.free_edge_levels <= 4):
             raise InputError(f"Discretization.free_edge_levels must be an integer 0-4, got {self.free_edge_levels!r}")
+        if not isinstance(self.plate_cells, (bool, np.bool_)):
+            raise InputError(f"Discretization.plate_cells must be true or false, got {self.plate_cells!r}")
         if self.min_solid_cells < 1:
             raise InputError("Discretization.min_solid_cells must be >= 1")
         if self.sheet_element not in SHEET_ELEMENTS:

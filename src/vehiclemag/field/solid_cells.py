@@ -16,7 +16,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 from vehiclemag.field.cell_overlaps import resolve_overlaps
 from vehiclemag.field.material_classes import is_magnet, is_permeable, is_weak_solid, magnet_cells, magnet_field_T
-from vehiclemag.field.solid_grid import check_resolved, contains_body, voxelize
+from vehiclemag.field.solid_grid import PLATE_RIM_LEVELS, check_resolved, contains_body, voxelize
 
 if TYPE_CHECKING:
     from vehiclemag.field.discretize import Discretization
@@ -32,9 +32,11 @@ def solid_cell_parts(solids, disc: Discretization):
     magnet-iron grid)."""
     # rim grading where a thin part's moment depends on it: permeable (chi N_in-plane ~ 1 and
     # more), not a magnet (chi 0.1: the plain cells are within 0.3 % of Aharoni's prism)
-    levels = [disc.thin_rim_levels if is_permeable(chi) and not is_magnet(jr) else 0 for _i, _c, chi, jr in solids]
+    steel = [is_permeable(chi) and not is_magnet(jr) for _i, _c, chi, jr in solids]
+    plates = [disc.plate_cells and s for s in steel]
+    levels = [max(disc.thin_rim_levels, PLATE_RIM_LEVELS if p else 0) if s else 0 for s, p in zip(steel, plates)]
     grids = [voxelize(comp, disc.weak_solid_pitch_m if is_weak_solid(comp) else disc.solid_pitch_m,
-                      disc.min_solid_cells, lv) for (_idx, comp, _chi, _jr), lv in zip(solids, levels)]
+                      disc.min_solid_cells, lv, pl) for (_idx, comp, _chi, _jr), lv, pl in zip(solids, levels, plates)]
     magnets = magnet_cells((g.center, g.dims, np.broadcast_to(jr, g.center.shape))
                            for g, (_i, _c, _x, jr) in zip(grids, solids))
     own_grid = set()
@@ -44,7 +46,7 @@ def solid_cell_parts(solids, disc: Discretization):
                     and magnet_field_T(grids[k].center, magnets).max() >= disc.magnet_iron_field_T):
                 # iron the magnets' flux closes through, on its own finer grid
                 grids[k] = voxelize(comp, min(disc.magnet_iron_pitch_m, disc.solid_pitch_m),
-                                    disc.min_solid_cells, levels[k])
+                                    disc.min_solid_cells, levels[k], plates[k])
                 own_grid.add(idx)
     for g, (_idx, comp, _chi, _jr) in zip(grids, solids):
         check_resolved(comp, g, stacklevel=4)  # on the grid each part is solved on
@@ -66,5 +68,5 @@ def solid_cell_parts(solids, disc: Discretization):
         fill = comp.volume_m3 / float(np.prod(d[sel], axis=1).sum())
         cell_parts.append((c[sel], d[sel], a[sel], np.broadcast_to(chi, (n, 3, 3)),
                            np.broadcast_to(jr * fill, (n, 3)), np.full(n, idx),
-                           np.full(n, grids[k].thin and disc.average_thin_cells)))
+                           np.full(n, grids[k].thin and (disc.average_thin_cells or grids[k].plate))))
     return cell_parts, report, frozenset(own_grid)

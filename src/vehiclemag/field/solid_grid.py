@@ -7,8 +7,10 @@ each has at least ``min_cells`` cells). A part whose thinnest axis holds at most
 the volume it fills there (:mod:`vehiclemag.field.solid_fill`); with
 ``Discretization.average_thin_cells`` its cells answer the field averaged over them
 (:mod:`vehiclemag.field.cell_averaging`), with ``Discretization.thin_rim_levels`` a plate's
-columns are split toward its rim (:mod:`vehiclemag.field.thin_grading`); thicker parts keep
-the cells whose centre is inside. :func:`check_resolved` warns when the cells do not hold the
+columns are split toward its rim (:mod:`vehiclemag.field.thin_grading`); with
+``Discretization.plate_cells`` a permeable plate gets a grid of its own (:func:`plate_counts`:
+its in-plane pitch from its thickness and width, layers through it), graded toward its rim
+and tested averaged; thicker parts keep the cells whose centre is inside. :func:`check_resolved` warns when the cells do not hold the
 part's volume (the grid does not resolve it).
 """
 
@@ -44,6 +46,21 @@ MAX_VOLUME_REFINES = 2
 #: against the smaller side of its footprint's box (a plate, a brake disc: not a hub 2/3 as
 #: thick as wide, which only happens to hold two layers)
 PLATE_RATIO = 0.25
+#: a permeable plate's own grid (``Discretization.plate_cells``, :func:`plate_counts`): in its
+#: plane at most ``PLATE_PITCH_RATIO`` thicknesses apart and ``PLATE_MIN_COLUMNS`` across its
+#: footprint's smaller side, layers at most ``PLATE_LAYER_RATIO`` of that pitch thick, the
+#: columns graded ``PLATE_RIM_LEVELS`` times toward its rim, each cell answering the field
+#: averaged over it. Why (benchmarks/bench_thin_plates.py, 0.2 x 0.12 m plates 1-10 % thick,
+#: mu_r 300 / 1000): a high-mu_r plate's in-plane magnetization is set by the charge on its rim,
+#: which gathers toward the rim within about a thickness (the in-plane pitch must follow the
+#: thickness: at 2.5 t the 1 % plate is within 2 %) and toward the rim face's corners (one
+#: layer through a 5 % plate cost 3.2 %, two 0.6 %); the averaged test is a lower bound,
+#: within 2.1 % below the reference on every plate, where the centre rule on the same cells
+#: was +3.2 / +4.2 % above it on the 1 % plate (mu_r 300 / 1000) and -0.6 % on the 5 %
+PLATE_PITCH_RATIO = 2.5
+PLATE_LAYER_RATIO = 0.5
+PLATE_MIN_COLUMNS = 8
+PLATE_RIM_LEVELS = 2
 #: a part is gridded along its principal axes when that box is this much smaller
 PRINCIPAL_BOX_GAIN = 0.8
 
@@ -53,7 +70,8 @@ class SolidGrid:
     """The cells of one solid, body frame: ``center`` (n, 3), ``dims`` (n, 3), ``axes``
     (n, 3, 3) as in :class:`~vehiclemag.field.elements.Cells`; ``thin``: the part was
     gridded as thin (one or two layers holding its filled volume); ``step`` (3,) the grid's
-    cell sides [m]; ``resolved``: cell volume / mesh volume."""
+    cell sides [m]; ``resolved``: cell volume / mesh volume; ``plate``: on a plate's own
+    grid (:func:`plate_counts`)."""
 
     center: np.ndarray
     dims: np.ndarray
@@ -61,10 +79,13 @@ class SolidGrid:
     thin: bool
     step: np.ndarray
     resolved: float
+    plate: bool = False
 
 
-def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: int = 0) -> SolidGrid:
-    """The cells of a solid component (see :func:`solid_cells`), without the warning."""
+def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: int = 0,
+             plate: bool = False) -> SolidGrid:
+    """The cells of a solid component (see :func:`solid_cells`), without the warning;
+    ``plate``: a plate-like part gets its grid from its thickness (:func:`plate_counts`)."""
     R_frame = grid_frame(component.mesh_component)
     mesh = component.mesh_component
     if R_frame is not None:
@@ -72,13 +93,18 @@ def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: i
     volume = float(mesh.volume)
     pitch = min(pitch_m, (volume / min_cells) ** (1.0 / 3.0))
     lo, hi = mesh.bounds
+    across = int(np.argmin(hi - lo))
+    plate_grid = plate and is_plate(hi - lo, across)
     tried = []  # grids with at least min_cells cells: (|volume error|, order, grid)
     refines = 0
     for _ in range(8 + MAX_VOLUME_REFINES):
-        counts = np.maximum(1, np.ceil((hi - lo) / pitch - 1e-9).astype(int))
+        if plate_grid:
+            counts = plate_counts(hi - lo, across, pitch)
+        else:
+            counts = np.maximum(1, np.ceil((hi - lo) / pitch - 1e-9).astype(int))
         step = (hi - lo) / counts
-        thin = int(np.lexsort((step, counts))[0])  # the axis with the fewest cells
-        if counts[thin] <= THIN_LAYERS:
+        thin = across if plate_grid else int(np.lexsort((step, counts))[0])  # the axis with the fewest cells
+        if counts[thin] <= THIN_LAYERS or plate_grid:
             fill = cell_fill(mesh, lo, step, counts)
             kept = np.flatnonzero(fill.fraction >= MIN_FILL)
             held = float(fill.fraction[kept].sum()) * float(np.prod(step)) / volume
@@ -100,7 +126,7 @@ def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: i
         counts, step, thin, fill, kept = min(tried)[2]
     elif len(kept) == 0:  # fewer than min_cells on the finest grid is kept, none is refused
         raise InputError(f"component {component.name!r}: solid too thin to voxelize")
-    if fill is not None and rim_levels > 0 and is_plate(hi - lo, thin):
+    if fill is not None and rim_levels > 0 and (plate_grid or is_plate(hi - lo, thin)):
         # the columns along the footprint's rim split in the plane (thin_grading)
         cell_lo, dims, frac, cen = rim_graded_cells(mesh, lo, step, counts, thin, rim_levels, MIN_FILL)
     else:
@@ -122,7 +148,21 @@ def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: i
         R_grid = R_grid @ R_frame
     center = local @ component.R_body_from_component.as_matrix().T + component.position_body_m
     axes = np.broadcast_to(R_grid, (len(dims), 3, 3)).copy()
-    return SolidGrid(center, dims, axes, fill is not None, step, float(dims.prod(axis=1).sum()) / volume)
+    return SolidGrid(center, dims, axes, fill is not None, step, float(dims.prod(axis=1).sum()) / volume, plate_grid)
+
+
+def plate_counts(extent, across: int, pitch: float) -> np.ndarray:
+    """Cells along each axis (3,) of a plate ``extent`` (3,) thin across axis ``across``: in
+    its plane at most ``pitch``, ``PLATE_PITCH_RATIO`` thicknesses and 1 / ``PLATE_MIN_COLUMNS``
+    of the footprint's smaller side apart, through its thickness layers at most
+    ``PLATE_LAYER_RATIO`` of that in-plane pitch thick. A 0.2 x 0.12 m plate: 1 % thick
+    40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3 (before the rim grading)."""
+    extent = np.asarray(extent, float)
+    t = extent[across]
+    h = min(pitch, PLATE_PITCH_RATIO * t, np.delete(extent, across).min() / PLATE_MIN_COLUMNS)
+    counts = np.maximum(1, np.ceil(extent / h - 1e-9).astype(int))
+    counts[across] = max(1, int(np.ceil(t / (PLATE_LAYER_RATIO * h) - 1e-9)))
+    return counts
 
 
 def is_plate(extent, thin: int) -> bool:
