@@ -584,18 +584,22 @@ def test_plate_counts_follow_the_thickness():
     root) gets columns at most 2.5 thicknesses and 1/8 of 0.12 m apart and layers at most
     half that pitch thick: 1 % 40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3
     (the docstring's table, by hand from the three limits)."""
-    from vehiclemag.field.solid_grid import plate_counts
+    from vehiclemag.field.solid_grid import plate_counts, plate_rim_levels
 
-    expected = {0.01: (40, 24, 1), 0.02: (20, 12, 1), 0.05: (14, 8, 2), 0.10: (14, 8, 3)}
-    for frac, want in expected.items():
+    expected = {0.01: ((40, 24, 1), 2), 0.02: ((20, 12, 1), 2), 0.05: ((14, 8, 2), 1), 0.10: ((14, 8, 3), 1)}
+    for frac, (want, levels) in expected.items():
         ext = np.array([0.2, 0.12, 0.2 * frac])
         pitch = min(0.08, (np.prod(ext) / 8) ** (1 / 3))
-        assert tuple(plate_counts(ext, 2, pitch)) == want, frac
+        counts = plate_counts(ext, 2, pitch)
+        assert tuple(counts) == want, frac
+        # rim columns no wider than the plate is thick: 5 mm / 4 <= 2 mm, 10 mm / 4 <= 4 mm,
+        # 14.3 mm / 2 <= 10 mm, and at least one level where the pitch is below the thickness
+        assert plate_rim_levels(ext[2], ext / counts, 2) == levels, frac
 
 
 def test_plate_cells_tile_the_plate_and_are_averaged():
     """``Discretization(plate_cells=True)``: a 5 %-thick steel plate's cells hold its volume
-    to 1e-9, lie in two layers, are graded toward the rim (sides 2**2 = 4 times narrower
+    to 1e-9, lie in two layers, are graded toward the rim (one level: sides 2 times narrower
     there than inside) and answer the averaged field; a chi 0.1 magnet plate of the same
     shape keeps the default cells (the scheme is for permeable parts, which the rim's
     charge governs)."""
@@ -603,7 +607,7 @@ def test_plate_cells_tile_the_plate_and_are_averaged():
     m = discretize(vehicle([component("p", plate, mu_r=300.0)]), Discretization(plate_cells=True)).cells
     assert abs(m.volume_m3.sum() / (0.2 * 0.12 * 0.01) - 1) < 1e-9
     assert np.allclose(np.unique(np.round(m.center_m[:, 2], 6)), [-0.0025, 0.0025])
-    assert np.isclose(m.dims_m[:, 0].max() / m.dims_m[:, 0].min(), 4.0)
+    assert np.isclose(m.dims_m[:, 0].max() / m.dims_m[:, 0].min(), 2.0)
     assert m.averaged.all()
     magnet = vehicle([component("m", plate, mu_r=1.1, remanence_T=(0.0, 0.0, 1.2))])
     plain = discretize(magnet, Discretization()).cells
@@ -624,8 +628,8 @@ PLATE_REFERENCE = {(0.02, 300.0): (51.042, 1.0977), (0.10, 300.0): (15.340, 1.39
 def test_plate_cells_moment_within_three_percent(frac, mu_r):
     """Issue 20's thin-solid target on square-edged plates: with ``plate_cells`` the moment
     within 3 % of ``PLATE_REFERENCE`` in-plane and perpendicular. Measured (signed, in-plane /
-    perpendicular): 2 % mu_r 300 -2.1 / -0.7 % (792 cells), 10 % mu_r 300 -0.3 / -0.45 %
-    (1,452), 5 % mu_r 1000 -0.26 / -0.58 % (968); the default cells +6.8 / -4.0 % (54),
+    perpendicular): 2 % mu_r 300 -2.1 / -0.7 % (792 cells), 10 % mu_r 300 -1.1 / -0.7 %
+    (696), 5 % mu_r 1000 -2.0 / -0.8 % (464); the default cells +6.8 / -4.0 % (54),
     -6.4 / -8.0 % (24), +0.3 / -7.1 % (28): the test fails on the default for the 2 % plate.
     The averaged test is a lower bound of the moment, so the errors are at most a little
     above 0 (the reference's own ~0.3 %)."""
@@ -650,7 +654,7 @@ def test_plate_cells_rejects_a_non_boolean():
 def test_plate_cells_ring_and_spheroid():
     """``plate_cells`` on the brake-disc-like ring of ``test_thin_disc_rim_graded_moment``
     (reference 12.33 / 1.312 +- 0.5 %) and on the 2 %-thick flat spheroid (exact, Stoner's
-    factors), mu_r 150 / 300. Measured: ring -1.6 / -0.8 % on 544 cells (default 36 cells:
+    factors), mu_r 150 / 300. Measured: ring -0.4 / -1.9 % on 256 cells (default 36 cells:
     +28.7 / -10.7 %); spheroid -7.6 / +0.1 % on 828 cells (default +21.9 / -0.5 %): its tapered
     rim steps in thickness from column to column, a body with a larger in-plane demagnetizing
     factor, whose moment the averaged test approaches from below (not met: 3 % on plates

@@ -16,7 +16,7 @@ import numpy as np
 from vehiclemag.errors import InputError
 from vehiclemag.field.cell_overlaps import resolve_overlaps
 from vehiclemag.field.material_classes import is_magnet, is_permeable, is_weak_solid, magnet_cells, magnet_field_T
-from vehiclemag.field.solid_grid import PLATE_RIM_LEVELS, check_resolved, contains_body, voxelize
+from vehiclemag.field.solid_grid import check_resolved, contains_body, voxelize
 
 if TYPE_CHECKING:
     from vehiclemag.field.discretize import Discretization
@@ -34,7 +34,7 @@ def solid_cell_parts(solids, disc: Discretization):
     # more), not a magnet (chi 0.1: the plain cells are within 0.3 % of Aharoni's prism)
     steel = [is_permeable(chi) and not is_magnet(jr) for _i, _c, chi, jr in solids]
     plates = [disc.plate_cells and s for s in steel]
-    levels = [max(disc.thin_rim_levels, PLATE_RIM_LEVELS if p else 0) if s else 0 for s, p in zip(steel, plates)]
+    levels = [disc.thin_rim_levels if s else 0 for s in steel]
     grids = [voxelize(comp, disc.weak_solid_pitch_m if is_weak_solid(comp) else disc.solid_pitch_m,
                       disc.min_solid_cells, lv, pl) for (_idx, comp, _chi, _jr), lv, pl in zip(solids, levels, plates)]
     magnets = magnet_cells((g.center, g.dims, np.broadcast_to(jr, g.center.shape))

@@ -49,18 +49,18 @@ PLATE_RATIO = 0.25
 #: a permeable plate's own grid (``Discretization.plate_cells``, :func:`plate_counts`): in its
 #: plane at most ``PLATE_PITCH_RATIO`` thicknesses apart and ``PLATE_MIN_COLUMNS`` across its
 #: footprint's smaller side, layers at most ``PLATE_LAYER_RATIO`` of that pitch thick, the
-#: columns graded ``PLATE_RIM_LEVELS`` times toward its rim, each cell answering the field
-#: averaged over it. Why (benchmarks/bench_thin_plates.py, 0.2 x 0.12 m plates 1-10 % thick,
-#: mu_r 300 / 1000): a high-mu_r plate's in-plane magnetization is set by the charge on its rim,
-#: which gathers toward the rim within about a thickness (the in-plane pitch must follow the
-#: thickness: at 2.5 t the 1 % plate is within 2 %) and toward the rim face's corners (one
-#: layer through a 5 % plate cost 3.2 %, two 0.6 %); the averaged test is a lower bound,
-#: within 2.1 % below the reference on every plate, where the centre rule on the same cells
-#: was +3.2 / +4.2 % above it on the 1 % plate (mu_r 300 / 1000) and -0.6 % on the 5 %
+#: columns graded toward its rim until the rim columns are no wider than the plate is thick
+#: (:func:`plate_rim_levels`), each cell answering the field averaged over it. Why
+#: (benchmarks/bench_thin_plates.py, 0.2 x 0.12 m plates 1-10 % thick, mu_r 300 / 1000): a
+#: high-mu_r plate's in-plane magnetization is set by the charge on its rim, which gathers
+#: toward the rim within about a thickness (the in-plane pitch and the rim columns must follow
+#: the thickness: one rim level instead of two left the 2 % plate at -3.2 / -3.5 %) and toward
+#: the rim face's corners (one layer through a 5 % plate cost 3.2 %); the averaged test is a
+#: lower bound, within 2.1 % below the reference on every plate, where the centre rule on the
+#: same cells was +3.2 / +4.2 % above it on the 1 % plate (mu_r 300 / 1000)
 PLATE_PITCH_RATIO = 2.5
 PLATE_LAYER_RATIO = 0.5
 PLATE_MIN_COLUMNS = 8
-PLATE_RIM_LEVELS = 2
 #: a part is gridded along its principal axes when that box is this much smaller
 PRINCIPAL_BOX_GAIN = 0.8
 
@@ -126,6 +126,8 @@ def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: i
         counts, step, thin, fill, kept = min(tried)[2]
     elif len(kept) == 0:  # fewer than min_cells on the finest grid is kept, none is refused
         raise InputError(f"component {component.name!r}: solid too thin to voxelize")
+    if plate_grid:
+        rim_levels = max(rim_levels, plate_rim_levels((hi - lo)[thin], step, thin))
     if fill is not None and rim_levels > 0 and (plate_grid or is_plate(hi - lo, thin)):
         # the columns along the footprint's rim split in the plane (thin_grading)
         cell_lo, dims, frac, cen = rim_graded_cells(mesh, lo, step, counts, thin, rim_levels, MIN_FILL)
@@ -156,13 +158,22 @@ def plate_counts(extent, across: int, pitch: float) -> np.ndarray:
     its plane at most ``pitch``, ``PLATE_PITCH_RATIO`` thicknesses and 1 / ``PLATE_MIN_COLUMNS``
     of the footprint's smaller side apart, through its thickness layers at most
     ``PLATE_LAYER_RATIO`` of that in-plane pitch thick. A 0.2 x 0.12 m plate: 1 % thick
-    40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3 (before the rim grading)."""
+    40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3 (before the rim grading:
+    2, 2, 1, 1 levels, :func:`plate_rim_levels`)."""
     extent = np.asarray(extent, float)
     t = extent[across]
     h = min(pitch, PLATE_PITCH_RATIO * t, np.delete(extent, across).min() / PLATE_MIN_COLUMNS)
     counts = np.maximum(1, np.ceil(extent / h - 1e-9).astype(int))
     counts[across] = max(1, int(np.ceil(t / (PLATE_LAYER_RATIO * h) - 1e-9)))
     return counts
+
+
+def plate_rim_levels(thickness_m: float, step, across: int) -> int:
+    """Rim levels of a plate ``thickness_m`` thick on a grid of cell sides ``step`` (3,), thin
+    across ``across``: enough for the rim columns to be no wider than the plate is thick (its
+    rim charge gathers within about a thickness), at least one."""
+    h = np.delete(np.asarray(step, float), across).max()
+    return max(1, int(np.ceil(np.log2(h / thickness_m) - 1e-9)))
 
 
 def is_plate(extent, thin: int) -> bool:
