@@ -581,18 +581,18 @@ def test_thin_spheroid_rim_graded_moment():
 
 def test_plate_counts_follow_the_thickness():
     """``plate_counts``: a 0.2 x 0.12 m plate at the default pitch (volume / 8 cells, cube
-    root) gets columns at most 2.5 thicknesses and 1/8 of 0.12 m apart and layers at most
-    half that pitch thick: 1 % 40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3
+    root) gets columns at most 3 thicknesses and 1/8 of 0.12 m apart and layers at most
+    half that pitch thick: 1 % 34 x 20 x 1, 2 % 17 x 10 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3
     (the docstring's table, by hand from the three limits)."""
     from vehiclemag.field.solid_grid import plate_counts, plate_rim_levels
 
-    expected = {0.01: ((40, 24, 1), 2), 0.02: ((20, 12, 1), 2), 0.05: ((14, 8, 2), 1), 0.10: ((14, 8, 3), 1)}
+    expected = {0.01: ((34, 20, 1), 2), 0.02: ((17, 10, 1), 2), 0.05: ((14, 8, 2), 1), 0.10: ((14, 8, 3), 1)}
     for frac, (want, levels) in expected.items():
         ext = np.array([0.2, 0.12, 0.2 * frac])
         pitch = min(0.08, (np.prod(ext) / 8) ** (1 / 3))
         counts = plate_counts(ext, 2, pitch)
         assert tuple(counts) == want, frac
-        # rim columns no wider than the plate is thick: 5 mm / 4 <= 2 mm, 10 mm / 4 <= 4 mm,
+        # rim columns no wider than the plate is thick: 5.9 mm / 4 <= 2 mm, 11.8 mm / 4 <= 4 mm,
         # 14.3 mm / 2 <= 10 mm, and at least one level where the pitch is below the thickness
         assert plate_rim_levels(ext[2], ext / counts, 2) == levels, frac
 
@@ -628,7 +628,7 @@ PLATE_REFERENCE = {(0.02, 300.0): (51.042, 1.0977), (0.10, 300.0): (15.340, 1.39
 def test_plate_cells_moment_within_three_percent(frac, mu_r):
     """Issue 20's thin-solid target on square-edged plates: with ``plate_cells`` the moment
     within 3 % of ``PLATE_REFERENCE`` in-plane and perpendicular. Measured (signed, in-plane /
-    perpendicular): 2 % mu_r 300 -2.1 / -0.7 % (792 cells), 10 % mu_r 300 -1.1 / -0.7 %
+    perpendicular): 2 % mu_r 300 -1.9 / -0.8 % (632 cells), 10 % mu_r 300 -1.1 / -0.7 %
     (696), 5 % mu_r 1000 -2.0 / -0.8 % (464); the default cells +6.8 / -4.0 % (54),
     -6.4 / -8.0 % (24), +0.3 / -7.1 % (28): the test fails on the default for the 2 % plate.
     The averaged test is a lower bound of the moment, so the errors are at most a little
@@ -655,7 +655,7 @@ def test_plate_cells_ring_and_spheroid():
     """``plate_cells`` on the brake-disc-like ring of ``test_thin_disc_rim_graded_moment``
     (reference 12.33 / 1.312 +- 0.5 %) and on the 2 %-thick flat spheroid (exact, Stoner's
     factors), mu_r 150 / 300. Measured: ring -0.4 / -1.9 % on 256 cells (default 36 cells:
-    +28.7 / -10.7 %); spheroid -7.6 / +0.1 % on 828 cells (default +21.9 / -0.5 %): its tapered
+    +28.7 / -10.7 %); spheroid -7.9 / +0.1 % on 657 cells (default +21.9 / -0.5 %): its tapered
     rim steps in thickness from column to column, a body with a larger in-plane demagnetizing
     factor, whose moment the averaged test approaches from below (not met: 3 % on plates
     with square edges only). Asserted: ring within 3 % both ways; spheroid perpendicular

@@ -127,11 +127,11 @@ class Discretization:
         (:func:`~vehiclemag.field.solid_grid.plate_counts`: in-plane pitch from the
         thickness, layers through it), graded toward the rim until its rim columns are no
         wider than it is thick (at least one level), tested averaged: a 1-10 %-thick plate's moment within
-        2.1 % in-plane and 0.8 % perpendicular (benchmarks/bench_thin_plates.py), where the
+        2.0 % in-plane and 0.8 % perpendicular (benchmarks/bench_thin_plates.py), where the
         default cells are off by up to +9.7 % in-plane and -8.1 % perpendicular; a
         brake-disc-like ring -0.4 / -1.9 % on 256 cells (default 36: +28.7 / -10.7 %); a flat
-        spheroid's tapered rim still -7.6 / -6.1 / +0.6 % in-plane at 2 / 5 / 10 %. Off by
-        default: the sedan's and EV's solves take 63 s with it (budget 60 s; docs/validation.md).
+        spheroid's tapered rim still -7.9 / -6.1 / +0.6 % in-plane at 2 / 5 / 10 %. Off by
+        default: the sedan's and EV's solves take 66-74 s with it (budget 60 s; docs/validation.md).
     free_edge_levels : the shells' triangles with a corner on a free edge split (1 -> 4)
         that many times, the meshes made conforming (:func:`~vehiclemag.field.sheet_meshing.free_edge_split`):
         a thin permeable sheet's magnetization turns parallel to a free edge within a layer

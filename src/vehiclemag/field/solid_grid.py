@@ -54,11 +54,13 @@ PLATE_RATIO = 0.25
 #: (benchmarks/bench_thin_plates.py, 0.2 x 0.12 m plates 1-10 % thick, mu_r 300 / 1000): a
 #: high-mu_r plate's in-plane magnetization is set by the charge on its rim, which gathers
 #: toward the rim within about a thickness (the in-plane pitch and the rim columns must follow
-#: the thickness: one rim level instead of two left the 2 % plate at -3.2 / -3.5 %) and toward
-#: the rim face's corners (one layer through a 5 % plate cost 3.2 %); the averaged test is a
-#: lower bound, within 2.1 % below the reference on every plate, where the centre rule on the
-#: same cells was +3.2 / +4.2 % above it on the 1 % plate (mu_r 300 / 1000)
-PLATE_PITCH_RATIO = 2.5
+#: the thickness: at 2.5 thicknesses one rim level instead of two left the 2 % plate at -3.2 /
+#: -3.5 %; 2.5 / 3 / 4 thicknesses put the 1 % plate at -1.9 / -1.4 / -1.9 % on 2,088 / 1,628 /
+#: 1,071 cells, the 2 % at -2.1 / -1.9 / -2.2 %, mu_r 300) and toward the rim face's corners (one
+#: layer through a 5 % plate cost 3.2 %); the averaged test is a lower bound, below the
+#: reference on every plate, where the centre rule on the same cells was +3.2 / +4.2 % above it
+#: on the 1 % plate (mu_r 300 / 1000, 2.5 thicknesses)
+PLATE_PITCH_RATIO = 3.0
 PLATE_LAYER_RATIO = 0.5
 PLATE_MIN_COLUMNS = 8
 #: a part is gridded along its principal axes when that box is this much smaller
@@ -158,7 +160,7 @@ def plate_counts(extent, across: int, pitch: float) -> np.ndarray:
     its plane at most ``pitch``, ``PLATE_PITCH_RATIO`` thicknesses and 1 / ``PLATE_MIN_COLUMNS``
     of the footprint's smaller side apart, through its thickness layers at most
     ``PLATE_LAYER_RATIO`` of that in-plane pitch thick. A 0.2 x 0.12 m plate: 1 % thick
-    40 x 24 x 1, 2 % 20 x 12 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3 (before the rim grading:
+    34 x 20 x 1, 2 % 17 x 10 x 1, 5 % 14 x 8 x 2, 10 % 14 x 8 x 3 (before the rim grading:
     2, 2, 1, 1 levels, :func:`plate_rim_levels`)."""
     extent = np.asarray(extent, float)
     t = extent[across]
