@@ -155,8 +155,7 @@ def shell_sphere(mu: float, subs=(2, 3, 4), elements=ELEMENTS) -> dict:
                 el = FluxSheets(discretize(veh, DISC).sheets)
                 y = el.solve_uniform((0.0, 0.0, 1.0))
                 b = 1 + el.field(y, np.zeros((1, 3)))[0, 2]
-                J = el.face_polarization(y[:, None])[:, :, 0]
-                m = float((J[:, 2] * el.sheets.volume_m3).sum() / MU0)
+                m = float(el.moment(y)[2] / MU0)
                 dofs.append(el.n_dof)
             else:
                 sh = discretize(veh, DISC).sheets
@@ -194,8 +193,7 @@ def plate(edges=(0.2, 0.1, 0.05), elements=ELEMENTS) -> dict:
             elif name == "flux":
                 el = FluxSheets(discretize(veh, replace(disc, sheet_element="flux")).sheets)
                 y = el.solve_uniform((1.0, 0.0, 0.0))
-                J = el.face_polarization(y[:, None])[:, :, 0]
-                ms.append(float((J[:, 0] * el.sheets.volume_m3).sum() / MU0))
+                ms.append(float(el.moment(y)[0] / MU0))
                 wxx.append(el.field(y, above)[:, 0].tolist())
                 dofs.append(el.n_dof)
             else:

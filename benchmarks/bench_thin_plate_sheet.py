@@ -71,8 +71,7 @@ def spheroid_rows():
             p = np.einsum("kv,fvd->fkd", bary, sh.vertices_m[sh.faces])
             t = (2 * c * np.sqrt(np.clip(1 - (p[..., 0] ** 2 + p[..., 1] ** 2) / a ** 2, 0, None))).mean(axis=1)
             el = FluxSheets(replace(sh, thickness_m=np.maximum(t, 1e-6)))
-            J = el.face_polarization(el.solve_uniform((1.0, 0.0, 0.0))[:, None])[:, :, 0]
-            m = float((J[:, 0] * el.sheets.volume_m3).sum())
+            m = float(el.moment(el.solve_uniform((1.0, 0.0, 0.0)))[0])
             rows.append({"thickness_ratio": aspect, "mu_r": mu, "rings": rings, "triangles": len(sh.faces),
                          "unknowns": el.n_dof, "volume_over_exact": round(float(el.sheets.volume_m3.sum() / V), 4),
                          "in_plane_error": round(m / exact - 1, 4)})
@@ -93,9 +92,7 @@ def main() -> None:
                     el = FluxSheets(discretize(veh, Discretization(shell_edge_m=h, sheet_element="flux",
                                                                    free_edge_levels=levels)).sheets,
                                     edge_faces=edge_faces)
-                    y = el.solve_uniform((1.0, 0.0, 0.0))
-                    J = el.face_polarization(y[:, None])[:, :, 0]
-                    m = float((J[:, 0] * el.sheets.volume_m3).sum() / V)
+                    m = float(el.moment(el.solve_uniform((1.0, 0.0, 0.0)))[0] / V)
                     rows.append({"mu_r": mu, "edge_faces": edge_faces, "edge_m": h, "free_edge_levels": levels,
                                  "unknowns": el.n_dof,
                                  "moment_mu0_per_VB0": round(m, 3), "against_solid": round(m / ref - 1, 4)})

@@ -267,6 +267,5 @@ def test_thin_plate_as_a_flux_sheet(edge_faces, low, high):
     veh = vehicle([component("plate", mesh, kind="shell", mu_r=300.0, thickness_m=0.004)])
     el = FluxSheets(discretize(veh, Discretization(shell_edge_m=0.04, sheet_element="flux")).sheets,
                     edge_faces=edge_faces)
-    J = el.face_polarization(el.solve_uniform((1.0, 0.0, 0.0))[:, None])[:, :, 0]
-    m = float((J[:, 0] * el.sheets.volume_m3).sum() / (0.2 * 0.12 * 0.004))
+    m = float(el.moment(el.solve_uniform((1.0, 0.0, 0.0)))[0] / (0.2 * 0.12 * 0.004))
     assert low < m / 51.2 - 1 < high

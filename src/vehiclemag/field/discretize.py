@@ -126,8 +126,8 @@ class Discretization:
         ``PLATE_RATIO`` as thick as wide) on a grid of their own
         (:func:`~vehiclemag.field.solid_grid.plate_counts`: in-plane pitch from the
         thickness, layers through it), graded toward the rim until its rim columns are no
-        wider than it is thick (at least one level), tested averaged: a 1-10 %-thick plate's moment within
-        2.0 % in-plane and 0.8 % perpendicular (benchmarks/bench_thin_plates.py), where the
+        wider than it is thick (at least one level), tested averaged: a 1-10 %-thick
+        plate's moment within 2.0 % in-plane and 0.8 % perpendicular (benchmarks/bench_thin_plates.py), where the
         default cells are off by up to +9.7 % in-plane and -8.1 % perpendicular; a
         brake-disc-like ring -0.4 / -1.9 % on 256 cells (default 36: +28.7 / -10.7 %); a flat
         spheroid's tapered rim still -7.9 / -6.1 / +0.6 % in-plane at 2 / 5 / 10 %. Off by

@@ -419,6 +419,11 @@ class FluxSheets:
         b = np.broadcast_to(np.asarray(b_ext_T, float), self.test_points.shape)
         return linalg.solve(self.operator_block(), self.operator_test @ b.reshape(-1), assume_a="pos")
 
+    def moment(self, y) -> np.ndarray:
+        """(3,): ``mu0 m = ∫ J dV`` [T m^3] of the unknowns y (n,) (divide by mu0 for A m^2)."""
+        J = self.face_polarization(np.asarray(y, float)[:, None])[:, :, 0]
+        return (J * self.sheets.volume_m3[:, None]).sum(axis=0)
+
     def field(self, y, points) -> np.ndarray:
         """(P, 3): ``mu0 H`` [T] at points off the sheets of the unknowns y (n,)."""
         pts = np.atleast_2d(np.asarray(points, float))

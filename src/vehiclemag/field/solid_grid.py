@@ -130,7 +130,7 @@ def voxelize(component: Component, pitch_m: float, min_cells: int, rim_levels: i
         raise InputError(f"component {component.name!r}: solid too thin to voxelize")
     if plate_grid:
         rim_levels = max(rim_levels, plate_rim_levels((hi - lo)[thin], step, thin))
-    if fill is not None and rim_levels > 0 and (plate_grid or is_plate(hi - lo, thin)):
+    if fill is not None and rim_levels > 0 and is_plate(hi - lo, thin):
         # the columns along the footprint's rim split in the plane (thin_grading)
         cell_lo, dims, frac, cen = rim_graded_cells(mesh, lo, step, counts, thin, rim_levels, MIN_FILL)
     else:
