@@ -142,9 +142,12 @@ def test_noise_from_readings(level_log):
 def test_real_log_gnss_course_reference():
     """The shared Sensor Logger excerpt (1 Hz, 420 s, OS-calibrated field): it runs and scores
     against the GNSS course; no accuracy gate. With 30 % for training (123 s, 58 % heading
-    coverage) every sensor-frame fit refuses (os_aligned, the OS's field as logged, scores); with
-    60 % the fits that pass their own checks are refused for the OS's recalibration step at
-    t = 22 s in their training part (a fixed calibration across it is wrong on one side)."""
+    coverage) every sensor-frame fit refuses, and os_aligned (the OS's field as logged), which
+    passes its checks on the training part (|b| 44 µT against the model's 50.7 µT), is refused
+    on the scored part, whose field as logged has a median |b| of 34 µT (33 % off: the OS's
+    calibration does not hold there; scored, it had been 23.3° flagged); with 60 % the fits
+    that pass their own checks are refused for the OS's recalibration step at t = 22 s in their
+    training part (a fixed calibration across it is wrong on one side)."""
     log = load_log(SENSORLOGGER_CSV)
     ev = evaluate_log(log)
     d = ev.as_dict()
@@ -164,10 +167,11 @@ def test_real_log_gnss_course_reference():
         assert h.causal == (name == "online"), name
         assert h.test.sum() == d["samples"] and (~h.test).sum() > 0
         assert (h.t_s[h.test] >= ev.t_split_s).all() and (h.t_s[~h.test] < ev.t_split_s).all()
-    scored = {n: m for n, m in ev.methods.items() if m.heading_rmse_rad is not None}
-    assert set(scored) == {"os_aligned"}
-    for name, m in scored.items():
-        assert m.headings.rms_deg("test") == pytest.approx(m.as_dict()["heading_rmse_deg"], rel=1e-12)
+    assert all(m.heading_rmse_rad is None for m in ev.methods.values())
+    osa = ev.methods["os_aligned"]
+    assert osa.status == "refused" and osa.reason.startswith("in the scored part the field as logged is not a "
+                                                             "calibrated one (median field magnitude 3")
+    assert 30 < osa.details["scored_part_field_radius_uT"] < 38
     ev6 = evaluate_log(log, train_fraction=0.6)
     assert all(m.heading_rmse_rad is None for m in ev6.methods.values())
     across = [n for n, m in ev6.methods.items() if m.reason.startswith("the OS recalibrated the field 1 times")]

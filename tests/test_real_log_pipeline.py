@@ -144,6 +144,35 @@ def test_as_logged_accepts_a_calibrated_field_and_refuses_a_raw_one():
     assert res.status == "refused" and "not a calibrated field" in res.reason
 
 
+def _calibrated_log(log, scored_scale: float, cut: float):
+    """``log`` with the field an OS would log if it calibrated perfectly (the Earth field in the
+    phone frame plus the sensor noise), times ``scored_scale`` from the share ``cut`` of the time
+    on: an OS calibration that stops holding after the cut."""
+    t = log.mag.t_s
+    b = np.asarray(log.truth["b_earth_phone_T"]) + np.random.default_rng(1).normal(0.0, 0.1e-6, (len(t), 3))
+    b[t >= t[0] + cut * (t[-1] - t[0])] *= scored_scale
+    mag = Stream("mag", {**log.mag.columns, "b_T": b}, labels=log.mag.labels)
+    return SensorLog(mag=mag, acc=log.acc, gyro=log.gyro, gnss=log.gnss, truth=log.truth, constants=log.constants,
+                     metadata=log.metadata)
+
+
+def test_os_field_is_checked_where_it_is_scored(sim_log):
+    """os_aligned passes the OS's field through, so its premise (the field is calibrated) is
+    checked on the scored part as well as on the training part: a field that holds scores
+    (measured 1.7° against the truth: the rotation from 42 course values in a circle); the same
+    log whose scored part reads 0.6 of the field (its training part unchanged and accepted) is
+    refused, naming the scored part's magnitude."""
+    kw = dict(methods="os_aligned", tilt="truth", train_fraction=0.7)  # 42 s: 42 course values
+    good = evaluate_log(_calibrated_log(sim_log, 1.0, 0.7), **kw).methods["os_aligned"]
+    assert good.status == "ok" and np.degrees(good.heading_rmse_rad) < 3.0
+    assert good.details["scored_part_field_radius_uT"] == pytest.approx(50.0, rel=0.01)
+    bad = evaluate_log(_calibrated_log(sim_log, 0.6, 0.7), **kw).methods["os_aligned"]
+    assert bad.status == "refused" and bad.heading_rmse_rad is None
+    assert bad.reason.startswith("in the scored part the field as logged is not a calibrated one (median field "
+                                 "magnitude 30.0") and "does not hold there" in bad.reason
+    assert bad.result is not None and bad.result.usable  # the fit on the training part passed
+
+
 def test_result_json_round_trip():
     res = EllipseCalibrator().fit(_field_drive(np.array([5e-6, -3e-6, 0.0]))).result_
     d = json.loads(json.dumps(result_to_dict("ellipse", res), allow_nan=False))

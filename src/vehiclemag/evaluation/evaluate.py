@@ -22,6 +22,8 @@ import numpy as np
 
 from vehiclemag.errors import InputError
 from vehiclemag.estimation.calibration import Calibrator
+from vehiclemag.estimation.calibration.as_logged import judge_calibrated_field
+from vehiclemag.estimation.calibration.diagnostics import DEFAULT_RULES
 from vehiclemag.estimation.calibration.fixed import FixedCalibrator
 from vehiclemag.estimation.calibration.registry import (DEFAULT_METHODS, make_calibrator, registered,
                                                         resolve_calibrators, resolve_methods)
@@ -92,6 +94,19 @@ def evaluate_method(name: str, cal: Calibrator, s: Setting) -> MethodEvaluation:
                                                "one side of each (log the uncalibrated field, or train on a "
                                                "stretch without steps)")
             return me
+    if res.usable and tags.input_calibrated and s.test.b_earth_total_T is not None:
+        # nothing was fitted: the OS's calibration it passes through must hold where it is
+        # scored too (the OS recalibrates at any time), by the same magnitude rule as in its fit
+        rules = cal.get_params().get("rules", DEFAULT_RULES)
+        st, why, diag = judge_calibrated_field(s.test.b_T, float(s.test.b_earth_total_T), rules)
+        me.details["scored_part_field_radius_uT"] = diag.field_radius_T * 1e6
+        if st != "ok":
+            why = (f"in the scored part the field as logged is not a calibrated one ({why}): the OS calibration "
+                   "this method passes through does not hold there")
+            if st == "refused":
+                me.status, me.reason = "refused", why
+                return me
+            me.status, me.reason = "flagged", "; ".join(m for m in (me.reason, why) if m)
     if res.usable and s.mount_refused and tags.output_frame != "body_level":
         # a sensor-frame heading needs the phone's yaw in the car; an identity guess is no estimate
         me.status, me.reason = "refused", f"needs the mount orientation, whose estimate was refused ({s.mount_reason})"

@@ -11,9 +11,16 @@ in makes ``|b|`` swing with the heading), and, where the headings driven cover t
 means, so uneven sampling does not move it) near zero. Nothing is fitted, so a partial
 turn is no reason to refuse. Its heading offset (the phone's yaw on its mount, the soft iron's
 rotation) comes from the GNSS course: ``GnssAlignedCalibrator(shape=AsLoggedCalibrator())``.
+
+Since nothing is fitted, the premise (the OS's calibration holds) is one about the readings
+wherever they are used, not only where it was checked: :func:`judge_calibrated_field` is the
+magnitude part of the check, which the evaluation repeats on the part it scores
+(``CalibratorTags.input_calibrated``).
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -22,6 +29,24 @@ from .data import CalibrationData
 from .diagnostics import DEFAULT_RULES, N_HEADING_BINS, AcceptanceRules, heading_coverage
 from .magnitude import level_basis, level_components
 from .result import CalibrationResult, Diagnostics
+
+
+def judge_calibrated_field(b_T, b_model_T: float, rules: AcceptanceRules = DEFAULT_RULES):
+    """(status, reason, Diagnostics) of readings ``b_T`` (N, 3) as a calibrated field: their
+    median magnitude against the Earth-field model ``b_model_T`` and their spread about it (a
+    hard iron left in makes ``|b|`` swing with the heading), by ``rules`` with the radius
+    error's flag threshold as the refusal (a calibrated field has the model's magnitude: one
+    off by more than that is a field the log did not calibrate) and no coverage rule."""
+    mag = np.linalg.norm(np.asarray(b_T, float), axis=1)
+    r = float(np.median(mag))
+    diag = Diagnostics(heading_coverage=1.0, residual_rms_T=float(np.sqrt(np.mean((mag - r) ** 2))),
+                       field_radius_T=r, model_radius_T=float(b_model_T), condition_number=float("nan"),
+                       soft_iron_condition=1.0, n_samples=len(mag))
+    status, why = replace(rules, min_heading_coverage_refuse=0.0, min_heading_coverage_flag=0.0,
+                          max_radius_error_refuse=rules.max_radius_error_flag).judge(diag)
+    # nothing is fitted here: the "radius" the rules judge is the readings' median magnitude
+    why = why.replace("fitted field radius", "median field magnitude")
+    return status, why, diag
 
 
 class AsLoggedCalibrator(Calibrator):
@@ -55,18 +80,9 @@ class AsLoggedCalibrator(Calibrator):
         means = np.array([h[bins == k].mean(axis=0) for k in np.unique(bins)])
         centre = means.mean(axis=0)
         r_h = float(np.median(np.hypot(h[:, 0], h[:, 1])))
-        mag = np.linalg.norm(b, axis=1)
-        r = float(np.median(mag))
-        diag = Diagnostics(heading_coverage=heading_coverage(ang), residual_rms_T=float(np.sqrt(np.mean((mag - r) ** 2))),
-                           field_radius_T=r, model_radius_T=float(data.b_earth_total_T), condition_number=float("nan"),
-                           soft_iron_condition=1.0, n_samples=data.n)
+        status, why, diag = judge_calibrated_field(b, float(data.b_earth_total_T), self.rules)
+        diag = replace(diag, heading_coverage=heading_coverage(ang))
         params = {"horizontal_centre_T": centre, "horizontal_radius_T": r_h}
-        from dataclasses import replace
-
-        # a calibrated field has the model's magnitude: a radius off by more than the flag
-        # threshold is a field the log did not calibrate (a refusal, not a flag)
-        status, why = replace(self.rules, min_heading_coverage_refuse=0.0, min_heading_coverage_flag=0.0,
-                              max_radius_error_refuse=self.rules.max_radius_error_flag).judge(diag)
         off = float(np.hypot(*centre))
         covered = diag.heading_coverage >= self.rules.min_heading_coverage_refuse
         if covered and r_h > 0 and off > self.max_centre_fraction * r_h:
@@ -78,4 +94,4 @@ class AsLoggedCalibrator(Calibrator):
         return CalibrationResult(name, status, why, np.eye(3), np.zeros(3), params, diag)
 
 
-__all__ = ["AsLoggedCalibrator"]
+__all__ = ["AsLoggedCalibrator", "judge_calibrated_field"]
