@@ -198,6 +198,24 @@ def test_coupled_solve_superposition_and_agreement_with_the_uniform_element():
     np.testing.assert_allclose(W[:, :, :3], Wr[:, :, :3], rtol=0, atol=0.015)
 
 
+def test_kept_cell_blocks_give_the_matrix_free_residual():
+    """The refinement's residual from the cell couplings kept in float64 at the assembly
+    (``flux_operator.CellBlocks``) equals the matrix-free one and the assembled operator's
+    product (the plate, block and magnet above: sheets and cells coupled both ways)."""
+    from vehiclemag.field.flux_operator import CellBlocks
+    from vehiclemag.field.operator import apply_operator, assemble_operator
+
+    veh = _plate_block_magnet()
+    model = discretize(veh, Discretization(shell_edge_m=0.1, sheet_element="flux"))
+    x = np.random.default_rng(5).standard_normal((model.n_dof, 3))
+    keep = CellBlocks()
+    A = assemble_operator(model, 4.0, keep=keep)
+    assert keep.filled and keep.cell_rows.shape == (3 * len(model.cells), model.n_dof)
+    kept, free = apply_operator(model, 4.0, x, blocks=keep), apply_operator(model, 4.0, x)
+    np.testing.assert_allclose(kept, free, rtol=0, atol=1e-12 * np.abs(free).max())
+    np.testing.assert_allclose(kept, A @ x, rtol=0, atol=1e-11 * np.abs(free).max())
+
+
 def _square(n=4, size=0.8):
     m = flat_plate(size)
     return trimesh.remesh.subdivide_to_size(m.vertices, m.faces, max_edge=size / n)

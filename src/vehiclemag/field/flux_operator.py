@@ -7,6 +7,13 @@ coupling to the cells is the cells' field tested at the element's points. The ce
 the cells' collocation ``I - X F`` at their centres, the sheets' charges among the sources.
 So no field of the sheets is ever taken at the sheets' own points, in the assembly or in the
 residuals of the refinement.
+
+The two blocks that couple the cells (the cells' field tested on the sheets, and the cells'
+rows) can be kept in float64 as they are assembled (:class:`CellBlocks`): the refinement's
+residuals are then two dense products and the sheets' own matrix-free block, instead of the
+cells' field evaluated again at every test point in each step (on the EV, 1,476 cells at
+19,110 test points: most of a refinement step). They hold ``(n_sheet_dof + n_dof) 3 C``
+entries (0.9 GB on the EV), dropped when the solve ends.
 """
 
 from __future__ import annotations
@@ -28,10 +35,26 @@ def _parts(model: Model, near: NearPairs | None):
     return el, P, near.block(slice(0, P)), near.block(slice(P, P + C))
 
 
+class CellBlocks:
+    """The operator's cell couplings in float64, filled by :func:`assemble` and used by
+    :func:`apply`: ``sheet_rows`` (n_sheet_dof, 3 C), the cells' columns of the sheets' rows;
+    ``cell_rows`` (3 C, n_dof), the cells' rows (identity included). Before the sparse
+    corrections, which both paths add on their own."""
+
+    def __init__(self):
+        self.sheet_rows = None
+        self.cell_rows = None
+
+    @property
+    def filled(self) -> bool:
+        return self.cell_rows is not None
+
+
 def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matrix, chunks, parallel,
-             dtype) -> np.ndarray:
+             dtype, keep: CellBlocks | None = None) -> np.ndarray:
     """The operator (n_dof, n_dof) in ``dtype``; ``field_matrix(points, near)`` the field of
-    every unknown at points (m, 3, n_dof) (:func:`vehiclemag.field.operator.field_matrix`)."""
+    every unknown at points (m, 3, n_dof) (:func:`vehiclemag.field.operator.field_matrix`);
+    ``keep``: a :class:`CellBlocks` to fill with the cell couplings in float64."""
     el, P, near_s, near_c = _parts(model, near)
     ns, n, ce = el.n_dof, model.n_dof, model.cells
     C = len(ce)
@@ -43,6 +66,8 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
     T = el.operator_test.tocsc()
     pts = el.test_points
     lock = threading.Lock()
+    sheet_rows = np.zeros((ns, 3 * C)) if keep is not None else None
+    cell_rows = np.empty((3 * C, n)) if keep is not None else None
 
     def fill_sheet_rows(sl):
         Fc = np.zeros((sl.stop - sl.start, 3, 3 * C))
@@ -55,29 +80,43 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
         prod = sub[rows] @ Fc.reshape(-1, 3 * C)
         with lock:
             A[rows, ns:] -= prod.astype(dtype)
+            if sheet_rows is not None:
+                sheet_rows[rows] -= prod
 
     parallel(fill_sheet_rows, chunks(P, 3 * C))
 
     def fill_cell_rows(sl):
         Fm = field_matrix(ce.center_m[sl], None if near_c is None else near_c.block(sl))  # (m, 3, n)
-        A[ns + 3 * sl.start: ns + 3 * sl.stop] = (-np.matmul(ce.chi_body[sl], Fm)).reshape(-1, n).astype(dtype)
+        rows = (-np.matmul(ce.chi_body[sl], Fm)).reshape(-1, n)
+        A[ns + 3 * sl.start: ns + 3 * sl.stop] = rows.astype(dtype)
+        if cell_rows is not None:
+            cell_rows[3 * sl.start: 3 * sl.stop] = rows
 
     parallel(fill_cell_rows, chunks(C, n // 3 + 1))
     d = ns + np.arange(3 * C)
     A[d, d] += 1.0
+    if keep is not None:
+        cell_rows[np.arange(3 * C), d] += 1.0
+        keep.sheet_rows, keep.cell_rows = sheet_rows, cell_rows
     return A
 
 
-def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, parallel) -> np.ndarray:
+def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, parallel,
+          blocks: CellBlocks | None = None) -> np.ndarray:
     """The operator times x (n_dof, k), float64, without the matrix; ``field_of(points, x,
     near)`` the field of all unknowns at points (:func:`vehiclemag.field.operator.field_of`),
-    ``parallel(func, items)`` runs blocks of the sheets' points on a thread per core."""
+    ``parallel(func, items)`` runs blocks of the sheets' points on a thread per core;
+    ``blocks``: the cell couplings kept by :func:`assemble` (the sheets' own block stays
+    matrix-free)."""
     el, P, near_s, near_c = _parts(model, near)
     ns, ce = el.n_dof, model.cells
     x = np.asarray(x, dtype=float)
     out = np.empty_like(x)
     out[:ns] = el.apply_block(x[:ns])
-    if len(ce):
+    if len(ce) and blocks is not None and blocks.filled:
+        out[:ns] += blocks.sheet_rows @ x[ns:]
+        out[ns:] = blocks.cell_rows @ x
+    elif len(ce):
         k = x.shape[1]
         pol = x[ns:].reshape(len(ce), 3, k)
         f = np.zeros((P, 3, k))

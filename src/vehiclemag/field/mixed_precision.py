@@ -15,6 +15,7 @@ import numpy as np
 from vehiclemag.field.dense_lu import lu_factor_in_place, lu_solve_transposed
 from vehiclemag.field.discretize import Discretization
 from vehiclemag.field.elements import Model
+from vehiclemag.field.flux_operator import CellBlocks
 from vehiclemag.field.magnet_averaging import magnet_average_correction
 from vehiclemag.field.operator import apply_operator, assemble_operator, collocation_near_pairs
 
@@ -64,7 +65,9 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
     # A x = b is solved as (A^T)^T x = b (trans=1)
     near = collocation_near_pairs(model, near_ratio)  # once, for the assembly and every residual
     correction = magnet_average_correction(model, near_ratio, average_ratio)
-    a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near, correction=correction)
+    # the flux element's cell couplings kept in float64 for the residuals (flux_operator.CellBlocks)
+    blocks = CellBlocks() if model.sheet_element == "flux" and len(model.cells) else None
+    a32 = assemble_operator(model, near_ratio, dtype=np.float32, near=near, correction=correction, keep=blocks)
     lu32 = lu_factor_in_place(a32.T)
     del a32
 
@@ -77,29 +80,29 @@ def solve_operator(model: Model, near_ratio: float, rhs: np.ndarray,
     probed = np.zeros(b.shape[1], bool) if probed is None else np.asarray(probed, bool)
     active = np.arange(b.shape[1])  # columns still refined: each residual costs a matrix-free product
     if probed.any() and _probes_pass(model, near_ratio, b[:, probed], x[:, probed], tol[probed].min(), near,
-                                     correction):
+                                     correction, blocks):
         active = active[~probed]
         if not len(active):
             return x[:, 0] if vec else x
     for _ in range(REFINE_MAX_ITER):
-        r = b[:, active] - apply_operator(model, near_ratio, x[:, active], near, correction)
+        r = b[:, active] - apply_operator(model, near_ratio, x[:, active], near, correction, blocks)
         done = np.linalg.norm(r, axis=0) <= tol[active] * norm_b[active]
         if done.all():
             return x[:, 0] if vec else x
         active, r = active[~done], r[:, ~done]
         x[:, active] += solve32(r)
-    lu32 = None  # free it before the float64 operator
+    lu32 = blocks = None  # free them before the float64 operator
     a64 = assemble_operator(model, near_ratio, near=near, correction=correction)
     lu = lu_factor_in_place(a64.T)
     x = lu_solve_transposed(lu, b)
     return x[:, 0] if vec else x
 
 
-def _probes_pass(model: Model, near_ratio: float, b, x, tol: float, near, correction) -> bool:
+def _probes_pass(model: Model, near_ratio: float, b, x, tol: float, near, correction, blocks=None) -> bool:
     """Whether :data:`PART_PROBES` seeded Gaussian combinations ``w`` of the columns of ``x``
     all have ``|b w - A x w| <= tol |b w|`` (same columns, same probes: same answer)."""
     w = np.random.default_rng(0).standard_normal((b.shape[1], PART_PROBES))
     bw = b @ w
-    r = bw - apply_operator(model, near_ratio, x @ w, near, correction)
+    r = bw - apply_operator(model, near_ratio, x @ w, near, correction, blocks)
     return bool((np.linalg.norm(r, axis=0) <= tol * np.linalg.norm(bw, axis=0)).all())
 

@@ -139,19 +139,22 @@ def _block(near: NearPairs | None, sl: slice) -> NearPairs | None:
 
 
 def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: NearPairs | None = None,
-                      correction=None) -> np.ndarray:
+                      correction=None, keep: flux_operator.CellBlocks | None = None) -> np.ndarray:
     """The dense operator ``I - X F`` of equation (1), (n_dof, n_dof), C-ordered, in
     ``dtype`` (computed in float64, rounded as each block is stored). ``near``: the
     collocation points' :class:`NearPairs`, if already known; ``correction``: a sparse
     (n_dof, n_dof) term added to it (the magnet couplings averaged over the sheet
     triangles, :mod:`vehiclemag.field.magnet_averaging`); the thin solids' cells' averaged
-    couplings (:func:`with_cell_averaging`) are added to it."""
+    couplings (:func:`with_cell_averaging`) are added to it. ``keep``: with the flux sheet
+    element, a :class:`~vehiclemag.field.flux_operator.CellBlocks` to fill with its cell
+    couplings in float64, for :func:`apply_operator` (ignored otherwise)."""
     correction = with_cell_averaging(model, near_ratio, correction)
     pts, blocks = collocation(model)  # blocks: (F, 2, 3) sheet maps, (C, 3, 3) cell maps
     near = collocation_near_pairs(model, near_ratio) if near is None else near
     if model.sheet_element == "flux":
         A = flux_operator.assemble(model, near_ratio, near,
-                                   lambda p, nb: field_matrix(p, model, near_ratio, nb), _chunks, parallel, dtype)
+                                   lambda p, nb: field_matrix(p, model, near_ratio, nb), _chunks, parallel, dtype,
+                                   keep=keep)
     elif model.sheet_element != "uniform":
         A = tested_operator.assemble(model, pts, lambda sl: field_matrix(pts[sl], model, near_ratio, _block(near, sl)),
                                      _chunks, parallel, dtype)
@@ -220,18 +223,19 @@ def field_of(points_m, model: Model, near_ratio: float, x, near: NearPairs | Non
 
 
 def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = None,
-                   correction=None) -> np.ndarray:
+                   correction=None, blocks: flux_operator.CellBlocks | None = None) -> np.ndarray:
     """``(I - X F) x`` for x (n_dof, k), float64, without the matrix: the field of the
     polarizations ``x`` at every collocation point through the compiled kernels (what
     the mixed-precision refinement needs in float64, at a quarter of the float32 LU's
     memory instead of the float64 matrix's twice); ``correction`` as in
-    :func:`assemble_operator` (with the cells' averaged couplings added to it)."""
+    :func:`assemble_operator` (with the cells' averaged couplings added to it); ``blocks``: the
+    flux element's cell couplings kept by :func:`assemble_operator`."""
     correction = with_cell_averaging(model, near_ratio, correction)
     x = np.asarray(x, dtype=float)
     if model.sheet_element == "flux":
         near = collocation_near_pairs(model, near_ratio) if near is None else near
         out = flux_operator.apply(model, near_ratio, x, near, lambda p, xx, nb: field_of(p, model, near_ratio, xx, nb),
-                                  parallel)
+                                  parallel, blocks)
     else:
         pts, _ = collocation(model)
         f = field_of(pts, model, near_ratio, x, near)  # (M, 3, k)

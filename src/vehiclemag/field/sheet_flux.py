@@ -274,7 +274,7 @@ class FluxSheets:
         size = np.sqrt(np.max(np.sum((tri - c[:, None]) ** 2, axis=2), axis=1))
         bary, w = composite_rule(*RULES["far"])
         Q = len(bary)
-        pts = np.einsum("qc,fci->fqi", bary, tri).reshape(-1, 3)
+        pts = np.matmul(bary, tri).reshape(-1, 3)  # (F, Q, 3): a matmul, several times einsum's speed
         out = galerkin_potentials(pts, (A[:, None] * w[None, :]).reshape(-1), np.repeat(np.arange(F), Q), tri, nrm, F,
                                   upper=True)
         step = max(1, 4_000_000 // max(F, 1))
@@ -300,7 +300,7 @@ class FluxSheets:
                 # both ways round (outer a, inner b and outer b, inner a), averaged: symmetric
                 v = 0.0
                 for a, b in ((blk[:, 0], blk[:, 1]), (blk[:, 1], blk[:, 0])):
-                    pts = np.einsum("qc,pci->pqi", bary, tri[a]).reshape(-1, 3)
+                    pts = np.matmul(bary, tri[a]).reshape(-1, 3)
                     v = v + pair_potentials(pts, w, A[a], tri[b], nrm[b])
                 out[blk[:, 0], blk[:, 1]] = out[blk[:, 1], blk[:, 0]] = v / 2
         dofs, _ = self.strips
@@ -344,8 +344,11 @@ class FluxSheets:
         step = max(1, 20_000_000 // max(len(self.carriers[0]), 1))
         for lo in range(0, n, step):
             sl = slice(lo, min(n, lo + step))
-            blk = self._charge_block(sl) + G[sl].toarray()
-            out[sl] = (blk * inv[sl, None] * inv[None, :]).astype(dtype)
+            blk = self._charge_block(sl)
+            blk += G[sl].toarray()
+            blk *= inv[sl, None]  # in place: the block is (step, n), hundreds of MB
+            blk *= inv[None, :]
+            out[sl] = blk
         return out
 
     def apply_block(self, y) -> np.ndarray:
