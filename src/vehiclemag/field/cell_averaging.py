@@ -34,6 +34,9 @@ centre rule as sources.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
@@ -168,14 +171,19 @@ def _correction(model, near_ratio, reach):
         return None
     i_all, j_all = averaged_pairs(ce, reach)
     F = model.n_sheet_dof // 2  # the cells' unknowns follow the sheets' (either element)
-    rows, cols, vals = [], [], []
     step = 20_000  # pairs per chunk: 64 corners x 6 entries each, ~100 MB of temporaries
-    for lo in range(0, len(i_all), step):
+
+    def chunk(lo):
         i, j = i_all[lo: lo + step], j_all[lo: lo + step]
         N_cen = pair_tensor(ce.center_m[i] - ce.center_m[j], ce.dims_m[j], ce.axes[j], near_ratio)
         delta = np.matmul(ce.chi_body[i], averaged_tensor(ce, i, j, near_ratio) - N_cen)  # (p, 3, 3)
-        rows.append(np.broadcast_to((2 * F + 3 * i)[:, None, None] + np.arange(3)[None, :, None], delta.shape))
-        cols.append(np.broadcast_to((2 * F + 3 * j)[:, None, None] + np.arange(3)[None, None, :], delta.shape))
-        vals.append(delta)
-    rows, cols, vals = (np.concatenate([a.reshape(-1) for a in arr]) for arr in (rows, cols, vals))
+        rows = np.broadcast_to((2 * F + 3 * i)[:, None, None] + np.arange(3)[None, :, None], delta.shape)
+        cols = np.broadcast_to((2 * F + 3 * j)[:, None, None] + np.arange(3)[None, None, :], delta.shape)
+        return rows.reshape(-1), cols.reshape(-1), delta.reshape(-1)
+
+    # a thread per core: the corner sums are numpy on large arrays, which releases the GIL
+    starts = range(0, len(i_all), step)
+    with ThreadPoolExecutor(max_workers=max(1, min(len(starts), os.cpu_count() or 1))) as pool:
+        parts = list(pool.map(chunk, starts))
+    rows, cols, vals = (np.concatenate([p[k] for p in parts]) for k in range(3))
     return sparse.csr_matrix((vals, (rows, cols)), shape=(model.n_dof, model.n_dof))

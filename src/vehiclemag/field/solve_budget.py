@@ -5,7 +5,8 @@ sheet triangle, 3 per cell) take ``4 n²`` bytes in float32 and an LU of ``(2/3)
 operations. A CAD mesh handed to the solver as it is (hundreds of thousands of triangles, or
 a mesh in millimetres refined to the default edge length) would ask for hundreds of GiB and
 end in an allocation error after minutes of discretization, so the solve is refused first,
-with the figures and what to do.
+with the figures and what to do. The flux sheet element also keeps its cell couplings in
+float64 for the refinement (:func:`kept_bytes`), counted with the operator.
 
 Time is estimated as ``a n² + b n³`` with the coefficients fitted to the presets' solves on a
 2-core machine (hatchback 12,517 unknowns 9.4 s, sedan 15,982 unknowns 18.5 s;
@@ -43,10 +44,20 @@ class SolveEstimate:
         return self.memory_bytes / 2**30
 
 
-def estimate(n_unknowns: int) -> SolveEstimate:
+def estimate(n_unknowns: int, kept_bytes: float = 0.0) -> SolveEstimate:
+    """``kept_bytes``: what the solve keeps beside the float32 operator (:func:`kept_bytes`)."""
     n = float(n_unknowns)
-    return SolveEstimate(int(n_unknowns), 4.0 * n * n + _BASE_BYTES,
+    return SolveEstimate(int(n_unknowns), 4.0 * n * n + _BASE_BYTES + float(kept_bytes),
                          ASSEMBLY_S_PER_N2 * n * n + LU_S_PER_N3 * n**3)
+
+
+def kept_bytes(model) -> float:
+    """The flux sheet element's cell couplings kept in float64 for the refinement
+    (:class:`~vehiclemag.field.flux_operator.CellBlocks`): ``(n_sheet_dof + n_dof) 3 C`` entries
+    of 8 bytes; 0 for the other elements or without cells."""
+    if getattr(model, "sheet_element", "uniform") != "flux" or not len(model.cells):
+        return 0.0
+    return 8.0 * (model.n_sheet_dof + model.n_dof) * 3 * len(model.cells)
 
 
 def memory_limit_bytes() -> float:
@@ -73,11 +84,13 @@ def _fmt_time(s: float) -> str:
 
 def check_budget(model, vehicle_name: str) -> SolveEstimate:
     """Refuse a solve whose operator does not fit the memory limit; note a long one on stderr."""
-    est = estimate(model.n_dof)
+    kept = kept_bytes(model)
+    est = estimate(model.n_dof, kept)
     limit = memory_limit_bytes()
     what = (f"vehicle {vehicle_name!r}: {len(model.sheets):,} sheet triangles and {len(model.cells):,} cells "
-            f"give {est.unknowns:,} unknowns, a dense operator of {est.memory_gib:,.1f} GiB and about "
-            f"{_fmt_time(est.seconds)} on 2 cores")
+            f"give {est.unknowns:,} unknowns, a dense operator of {est.memory_gib:,.1f} GiB"
+            + (f" (with {kept / 2**30:,.1f} GiB of cell couplings kept for the refinement)" if kept else "")
+            + f" and about {_fmt_time(est.seconds)} on 2 cores")
     if est.memory_bytes > limit:
         raise InputError(
             f"{what}, more than the {limit / 2**30:,.1f} GiB allowed ({MAX_GIB_ENV} sets the limit). "
