@@ -48,3 +48,11 @@ def flat_plate(side_m=0.8):
     mesh.vertices[:, 2] = 0.0
     mesh.vertices[:, :2] *= side_m
     return mesh
+
+
+def open_tub(extent_m=(0.8, 0.6, 0.3)):
+    """A box without its top face (z = +h/2), centred at the origin: five panels meeting at 90°
+    creases, the four top edges free (a car-like sheet: a footwell, a boot tub)."""
+    box = trimesh.creation.box(extents=extent_m)
+    keep = ~np.isclose(box.vertices[box.faces].mean(axis=1)[:, 2], extent_m[2] / 2)
+    return trimesh.Trimesh(box.vertices, box.faces[keep], process=True)

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 import trimesh
 
-from tests._vehicles import component, flat_plate, sphere, vehicle
+from tests._vehicles import component, flat_plate, open_tub, sphere, vehicle
 from tests.test_magnetostatics import _shell_reference
 from tests.test_thin_parts import graded_tube, sheet_tube_shielding
 from vehiclemag.field.discretize import Discretization, discretize
@@ -214,6 +214,38 @@ def test_kept_cell_blocks_give_the_matrix_free_residual():
     kept, free = apply_operator(model, 4.0, x, blocks=keep), apply_operator(model, 4.0, x)
     np.testing.assert_allclose(kept, free, rtol=0, atol=1e-12 * np.abs(free).max())
     np.testing.assert_allclose(kept, A @ x, rtol=0, atol=1e-11 * np.abs(free).max())
+
+
+#: the creased tub's remanent field at its five points [µT]: the flux element's Richardson limit
+#: from 0.1 / 0.05 / 0.025 m triangles (order 1.6-1.8; benchmarks/bench_crease_reference.py,
+#: results_crease_reference.json); the uniform element's limit agrees within 0.06 µT (0.4 % of |b|)
+CREASE_LIMIT_B_UT = np.array([[-14.075, -0.024, 1.26], [-12.379, -1.585, 6.3], [-5.72, 0.0, 0.0], [-6.521, 0.0, 0.0],
+                              [8.132, 0.0, 3.074]])
+
+
+def test_creased_tub_both_elements_converge_to_one_limit():
+    """An open steel tub (0.8 x 0.6 x 0.3 m, 1 mm, mu_r 300, 0.02 T remanence along x: five panels,
+    90° creases, free top edges), b at five points inside, over and beside it. Measured
+    (bench_crease_reference.py): the flux element's change per halving of the triangles falls at
+    order 1.7-1.9 (0.2 / 0.1 / 0.05 m), its value at 0.05 m is within 0.25 % of its limit
+    (CREASE_LIMIT_B_UT), the uniform element's within 0.05-1.3 % (order ~1); at 0.2 m, the presets'
+    scale, 0.04-3.0 % (flux) and 0.2-3.9 % (uniform). Asserted: order >= 1.5 at the three
+    points with the most field change, the flux element at 0.05 m within 0.5 % of the limit and the
+    uniform one within 2 %."""
+    veh = vehicle([component("tub", open_tub(), kind="shell", mu_r=300.0, thickness_m=0.001,
+                             remanence_T=(0.02, 0.0, 0.0))])
+    pts = np.array([[0.1, 0.05, -0.05], [0.25, 0.15, 0.1], [0.0, 0.0, 0.35], [0.0, 0.5, 0.0], [0.6, 0.0, 0.05]])
+
+    def b_uT(element, h):  # the remanent column
+        return induced_field(solve_vehicle(veh, Discretization(shell_edge_m=h, sheet_element=element)), pts)[:, :, 3] * 1e6
+
+    flux = np.array([b_uT("flux", h) for h in (0.2, 0.1, 0.05)])
+    uniform = b_uT("uniform", 0.05)
+    d1, d2 = np.linalg.norm(flux[1] - flux[0], axis=1), np.linalg.norm(flux[2] - flux[1], axis=1)
+    assert np.all(np.log2(d1 / d2)[[0, 1, 4]] >= 1.5), np.log2(d1 / d2)
+    norm = np.linalg.norm(CREASE_LIMIT_B_UT, axis=1)
+    assert np.all(np.linalg.norm(flux[2] - CREASE_LIMIT_B_UT, axis=1) <= 0.005 * norm)
+    assert np.all(np.linalg.norm(uniform - CREASE_LIMIT_B_UT, axis=1) <= 0.02 * norm)
 
 
 def _square(n=4, size=0.8):
