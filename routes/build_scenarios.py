@@ -222,14 +222,27 @@ def build_rural_road():
 TOWN_DRIVER = 'vClass="passenger" accel="1.5" decel="2.0" sigma="0.5" desiredMaxSpeed="8.33"'
 
 
-def build_narrow_town():
+#: Mean time between the departures of ``narrow_town``'s background trips [s]: a busy town, the
+#: demand at which the grid carries its largest flow. Measured with libsumo on the built files
+#: (vehicles in the net at 600-1500 s, flow = their summed speed per lane length; town drivers):
+#: 4.0 / 1.0 / 0.8 / 0.7 / 0.6 / 0.5 s give 43 / 174 / 217 / 245 / 279 / 214 veh/h per lane at
+#: 2.6 / 12 / 16 / 20 / 29 / 51 veh/km per lane (0.5 s is past the peak: queues spill back). The
+#: earlier 4.0 s is a quiet local street (the HCM's planning volume of a local street, ~1,000
+#: veh/day, is ~50 veh/h per lane at the peak hour); a two-lane town street carries several
+#: hundred (up to ~900 at its LOS D/E planning capacity of 18,300 veh/day). At 0.6 s the ego meets
+#: 8.4 vehicles a minute within 5 m (4.0 s: 0.5) and stands 41 % of its 600 s.
+NARROW_TOWN_PERIOD_S = 0.6
+
+
+def build_narrow_town(period_s: float | None = None):
     """grid_town's 7x7 streets (120 m blocks, a traffic light at every junction), its own net file,
-    driven by :data:`TOWN_DRIVER` s: stops at the lights and in their queues, 5-8 m/s between them."""
+    driven by :data:`TOWN_DRIVER` s: stops at the lights and in their queues, 5-8 m/s between them;
+    ``period_s``: another demand than :data:`NARROW_TOWN_PERIOD_S` (to measure one)."""
     name, folder = "narrow_town", HERE / "narrow_town"
     folder.mkdir(exist_ok=True)
     net = HERE / "grid_town" / "grid_town.net.xml"
     bg = folder / f"{name}.bg.rou.xml"
-    random_trips(net, bg, seed=11, period_s=4.0)  # grid_town's demand, driven by town drivers
+    random_trips(net, bg, seed=11, period_s=NARROW_TOWN_PERIOD_S if period_s is None else period_s)
     text = bg.read_text()
     plain = '<vType id="bg_passenger" vClass="passenger"/>'
     if plain not in text:
