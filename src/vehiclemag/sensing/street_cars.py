@@ -61,17 +61,22 @@ from vehiclemag.sensing.sensors.gnss import _on_off
 class CarMoments:
     """Moments of a population of cars of one type, body frame: ``remanent_Am2`` (P, 3), one
     row per drawn car [A m^2]; ``induced_Am2_per_T`` (3, 3) the type's response to an applied
-    field [A m^2 / T]; ``seeds`` the vehicle seeds drawn."""
+    field [A m^2 / T]; ``seeds`` the vehicle seeds drawn; ``field_map``: their solved field
+    around them (:class:`~vehiclemag.sensing.car_field_map.CarFieldMap`), which the street's
+    cars use in place of the dipole where it holds the point (None: dipoles only)."""
 
     vehicle_name: str
     remanent_Am2: np.ndarray
     induced_Am2_per_T: np.ndarray
     seeds: tuple
+    field_map: object = None
 
     @classmethod
-    def of(cls, vehicle_type, solution, n_cars: int = 64, first_seed: int = 10_000) -> "CarMoments":
+    def of(cls, vehicle_type, solution, n_cars: int = 64, first_seed: int = 10_000,
+           field_map: bool = True) -> "CarMoments":
         """Cars ``first_seed .. first_seed + n_cars - 1`` of ``vehicle_type`` from its one
-        :class:`~vehiclemag.field.solver.VehicleSolution` (no solve per car)."""
+        :class:`~vehiclemag.field.solver.VehicleSolution` (no solve per car); ``field_map``:
+        also their solved near field (one field evaluation on a grid around the car)."""
         if n_cars < 1:
             raise InputError(f"CarMoments: n_cars must be >= 1, got {n_cars!r}")
         seeds = tuple(range(int(first_seed), int(first_seed) + int(n_cars)))
@@ -79,7 +84,12 @@ class CarMoments:
                         for s in seeds], float)
         m0 = np.asarray(solution.moment_Am2((0.0, 0.0, 0.0)), float)
         K = np.column_stack([np.asarray(solution.moment_Am2(e), float) - m0 for e in np.eye(3)])
-        return cls(vehicle_type.name, rem, K, seeds)
+        fmap = None
+        if field_map:
+            from vehiclemag.sensing.car_field_map import CarFieldMap
+
+            fmap = CarFieldMap.of(vehicle_type, solution, seeds)
+        return cls(vehicle_type.name, rem, K, seeds, fmap)
 
     def as_dict(self) -> dict:
         mag = np.linalg.norm(self.remanent_Am2, axis=1)
@@ -187,9 +197,18 @@ class ParkedCars:
         r = _offsets_enu(traj, row, sl["x_m"][k], sl["y_m"][k], self.height_m, mount_world_offset_m)
         b_e = np.broadcast_to(np.asarray(b_earth_world_T, float), (n, 3))[row]
         psi = sl["heading_rad"][k]
-        m_body = self.moments.remanent_Am2[sl["car"][k]] + \
-            _to_level_body(b_e, psi) @ np.asarray(self.moments.induced_Am2_per_T).T
-        return _sum_per_sample(row, dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m), n)
+        car = sl["car"][k]
+        b_e_body = _to_level_body(b_e, psi)
+        m_body = self.moments.remanent_Am2[car] + b_e_body @ np.asarray(self.moments.induced_Am2_per_T).T
+        b = dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m)
+        fmap = self.moments.field_map
+        if fmap is not None:  # the solved field where the map holds the mount
+            p = _mount_in_car(r, psi, self.height_m, fmap.centre_x_m)
+            ok = fmap.usable(p)
+            if ok.any():
+                b_body = fmap.remanent_field(car[ok], p[ok]) + fmap.induced_field(p[ok], b_e_body[ok])
+                b[ok] = _to_enu(b_body, psi[ok])
+        return _sum_per_sample(row, b, n)
 
 
 @dataclass(frozen=True)
@@ -228,7 +247,14 @@ class PassingCars:
         psi = np.asarray(traj.neighbour_heading_rad, float)
         r = _offsets_enu(traj, row, np.asarray(traj.neighbour_x_m, float), np.asarray(traj.neighbour_y_m, float),
                          self.height_m, mount_world_offset_m)
-        return _sum_per_sample(row, dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m), n)
+        b = dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m)
+        fmap = self.moments.field_map
+        if fmap is not None:  # the solved field of the drawn cars of the type's own class (scale 1)
+            p = _mount_in_car(r, psi, self.height_m, fmap.centre_x_m)
+            ok = fmap.usable(p) & (scale == 1.0)
+            if ok.any():
+                b[ok] = _to_enu(fmap.remanent_field(car[inverse][ok], p[ok], extra_only=True), psi[ok])
+        return _sum_per_sample(row, b, n)
 
 
 def _pairs_within_reach(s_objects_m, s_m, reach_m: float) -> tuple[np.ndarray, np.ndarray]:
@@ -257,6 +283,15 @@ def _offsets_enu(traj, row, x_m, y_m, height_m: float, mount_world_offset_m) -> 
     dxg, dyg = x_m - np.asarray(traj.x_m, float)[row], y_m - np.asarray(traj.y_m, float)[row]
     c, si = np.cos(gam), np.sin(gam)
     return np.stack([c * dxg + si * dyg - off[:, 0], c * dyg - si * dxg - off[:, 1], height_m - off[:, 2]], axis=1)
+
+
+def _mount_in_car(r_enu, psi, height_m: float, centre_x_m: float) -> np.ndarray:
+    """(M, 3) [m]: the ego's mount in the level body frame of the cars whose dipoles sit at
+    ``r_enu`` (M, 3) from it, ``height_m`` above the road at their centre (body x ``centre_x_m``),
+    headings ``psi`` (M,)."""
+    p = _to_level_body(-np.asarray(r_enu, float) + np.array([0.0, 0.0, height_m]), psi)
+    p[:, 0] += centre_x_m
+    return p
 
 
 def _axes_enu(psi):
