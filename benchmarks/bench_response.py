@@ -7,11 +7,11 @@ Then the throughput of evaluating a MountResponse for 10^6 (Earth field, current
 samples. Targets: <= 60 s and <= 4 GiB per preset; >= 1e7 samples/s.
 
 Run: python benchmarks/bench_response.py [--presets hatchback,sedan,ev] [--thin-rim-levels N]
-[--sheet-element NAME] [--plate-cells]
+[--sheet-element NAME] [--plain-cells]
 The cache is bypassed (a fresh solve is measured). ``--thin-rim-levels`` measures the opt-in
 rim grading of thin solids (``Discretization.thin_rim_levels``; default 0, the default
-discretization); ``--sheet-element`` another sheet element (``Discretization.sheet_element``); ``--plate-cells``
-the permeable plates' own grids (``Discretization.plate_cells``).
+discretization); ``--sheet-element`` another sheet element (``Discretization.sheet_element``); ``--plain-cells``
+the permeable plates on the plain voxel cells instead of their own grids (``Discretization.plate_cells=False``).
 Each mount's W (soft iron, 3x3) and b (hard iron of the preset's car, uT) are in the rows, for
 comparing discretizations.
 """
@@ -98,13 +98,14 @@ def main() -> None:
     ap.add_argument("--presets", default="hatchback,sedan,ev")
     ap.add_argument("--thin-rim-levels", type=int, default=0, help="Discretization.thin_rim_levels (default 0)")
     ap.add_argument("--sheet-element", default="uniform", help="Discretization.sheet_element (default uniform)")
-    ap.add_argument("--plate-cells", action="store_true", help="Discretization.plate_cells (default off)")
+    ap.add_argument("--plain-cells", action="store_true",
+                    help="Discretization(plate_cells=False): plates on the plain voxel cells")
     args = ap.parse_args()
     ctx = mp.get_context("spawn")
     rows = []
     for name in args.presets.split(","):
         q = ctx.Queue()
-        p = ctx.Process(target=_one_preset, args=(name, args.thin_rim_levels, args.sheet_element, args.plate_cells, q))
+        p = ctx.Process(target=_one_preset, args=(name, args.thin_rim_levels, args.sheet_element, not args.plain_cells, q))
         p.start()
         rows.append(q.get())
         p.join()

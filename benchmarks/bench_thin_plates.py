@@ -46,7 +46,8 @@ from vehiclemag.field.solver import solve_vehicle  # noqa: E402
 
 MU0 = 4e-7 * np.pi
 WIDTH_M = 0.2
-DEFAULT = Discretization()
+#: the plain voxel cells, the default before the plates' own grids (the rows labelled "default")
+DEFAULT = Discretization(plate_cells=False)
 PLATE = Discretization(plate_cells=True)
 
 

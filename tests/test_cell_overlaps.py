@@ -128,7 +128,7 @@ def test_hub_in_a_disc_bore_gets_disjoint_mirrored_cells_and_exact_remanent_mome
                   component(f"disc_{side}", ring, mu_r=200.0, remanence_T=(0, 0, 0.002), position=(0, y, 0),
                             rotation=rot)]
     veh = vehicle(parts)
-    disc = Discretization(contact_levels=0)
+    disc = Discretization(contact_levels=0, plate_cells=False)  # the plain cells, whose 80 mm reach across
     raw = [solid_cells(comp, disc.solid_pitch_m, disc.min_solid_cells) for comp in veh.components]
     raw_part = np.concatenate([np.full(len(r[0]), k) for k, r in enumerate(raw)])
     before = overlapping_pairs(np.concatenate([r[0] for r in raw]), np.concatenate([r[1] for r in raw]),

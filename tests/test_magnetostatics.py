@@ -266,7 +266,7 @@ def test_weakly_magnetic_solid_gets_the_weak_pitch():
     box = trimesh.creation.box(extents=(0.32, 0.32, 0.08))
     parts = [component("cells", box, mu_r=3.0), component("steel", box, mu_r=300.0, position=(1.0, 0.0, 0.0))]
     model = discretize(vehicle(parts), Discretization(solid_pitch_m=0.04, weak_solid_pitch_m=0.16, min_solid_cells=1,
-                                                      contact_levels=0))
+                                                      contact_levels=0, plate_cells=False))  # the steel box is a plate
     ce, names = model.cells, model.component_names
     weak, steel = ce.component == names.index("cells"), ce.component == names.index("steel")
     assert weak.sum() == 4 and np.allclose(ce.dims_m[weak], [0.16, 0.16, 0.08])

@@ -1,6 +1,9 @@
 """Thin parts against exact solutions: a long tube and a confocal oblate shell as sheets,
 thin solids (plates, flat spheroids) as cells. Each test states the formula, where it comes
 from, the tolerance and what the code measured (errors are signed, model / exact - 1).
+The thin solids' tests pin the plain voxel cells (``plate_cells=False``), the default before
+the plates' own grids became it: "the default" in their docstrings means those cells; the
+plate cells' own tests say ``plate_cells=True``.
 
 References
 * Cylindrical shell, radii a < b, permeability mu, in a uniform transverse B0 (2D, by
@@ -207,7 +210,7 @@ def _spheroid(aspect, tilt_deg=0.0):
     return mesh, turn, oblate_factors(a, c), 4 / 3 * np.pi * a * a * c
 
 
-def _spheroid_moment_errors(aspect, mu_r, tilt_deg, disc=Discretization()):
+def _spheroid_moment_errors(aspect, mu_r, tilt_deg, disc=Discretization(plate_cells=False)):
     """Moment of a flat spheroid (see ``_spheroid``) in-plane and along its axis, / the
     exact chi V H0 / (1 + chi N) - 1."""
     mesh, turn, (n_a, n_c), V = _spheroid(aspect, tilt_deg)
@@ -247,7 +250,7 @@ def test_thin_solid_spheroid_moment(aspect, mu_r):
     assert abs(err[1]) < 0.015, err
     assert 0 < err[0] < SPHEROID_IN_PLANE_BOUND[aspect, mu_r], err
     if aspect == 0.02:
-        fine, n = _spheroid_moment_errors(aspect, mu_r, 0.0, Discretization(solid_pitch_m=0.0067))
+        fine, n = _spheroid_moment_errors(aspect, mu_r, 0.0, Discretization(plate_cells=False, solid_pitch_m=0.0067))
         assert n == 732
         assert 0 < fine[0] < 0.5 * err[0], (fine, err)
         assert abs(fine[1]) < 0.01, fine
@@ -266,7 +269,7 @@ def test_thin_solid_spheroid_averaged_cells(mu_r):
     ``test_staircase_demagnetizing_factor``); 5 % at 45 / 216 / 332: mu_r 300 -3.3 / -3.3 /
     -2.7 %. Asserted: in-plane between -12 % and 0 (2 %) and -4 % and 0 (5 %), perpendicular
     within 1.5 %, and the 2 % error smaller at 13.3 mm than at the default."""
-    disc = Discretization(average_thin_cells=True)
+    disc = Discretization(plate_cells=False, average_thin_cells=True)
     for aspect, low in ((0.02, -0.12), (0.05, -0.04)):
         err, _ = _spheroid_moment_errors(aspect, mu_r, 0.0, disc)
         assert low < err[0] < 0, (aspect, err)
@@ -293,7 +296,7 @@ def test_staircase_demagnetizing_factor():
     mesh, _, (n_a, n_c), _ = _spheroid(0.02)
     got = []
     for pitch in (0.08, 0.0133):
-        ce = discretize(vehicle([component("s", mesh, mu_r=300.0)]), Discretization(solid_pitch_m=pitch)).cells
+        ce = discretize(vehicle([component("s", mesh, mu_r=300.0)]), Discretization(plate_cells=False, solid_pitch_m=pitch)).cells
         i, j = (a.reshape(-1) for a in np.meshgrid(np.arange(len(ce)), np.arange(len(ce)), indexing="ij"))
         N = mutual_tensor(ce.center_m[i] - ce.center_m[j], ce.dims_m[i], ce.dims_m[j])
         v = ce.volume_m3
@@ -324,7 +327,7 @@ def test_thin_plate_moment_bracketed_by_the_two_tests():
     got = {}
     for avg in (False, True):
         for pitch in (0.02, 0.01, 0.005):
-            sol = solve_vehicle(veh, Discretization(solid_pitch_m=pitch, average_thin_cells=avg))
+            sol = solve_vehicle(veh, Discretization(plate_cells=False, solid_pitch_m=pitch, average_thin_cells=avg))
             got[avg, pitch] = sol.moment_Am2(ex)[0] * MU0 / V
     centre = [got[False, p] for p in (0.02, 0.01, 0.005)]
     averaged = [got[True, p] for p in (0.02, 0.01, 0.005)]
@@ -350,7 +353,7 @@ def test_thin_prism_moment_against_aharoni(thickness_ratio):
     turn = Rotation.from_euler("y", 30, degrees=True)
     box.vertices = turn.apply(box.vertices)
     chi = 0.1
-    sol = solve_vehicle(vehicle([component("plate", box, mu_r=1 + chi)]), Discretization())
+    sol = solve_vehicle(vehicle([component("plate", box, mu_r=1 + chi)]), Discretization(plate_cells=False))
     V = w * 0.6 * w * th
     a, b, c = w / 2, 0.3 * w, th / 2
     for axis, n in ((turn.apply([1.0, 0, 0]), aharoni_factor(b, c, a)), (turn.apply([0, 0, 1.0]), aharoni_factor(a, b, c))):
@@ -374,11 +377,11 @@ def test_unresolved_thin_solid_warns():
 
     washer = trimesh.creation.annulus(r_min=0.0998, r_max=0.1, height=0.004, sections=128)
     with pytest.warns(ThinSolidWarning, match="washer"):
-        discretize(vehicle([component("washer", washer, mu_r=300.0)]), Discretization(min_solid_cells=1))
+        discretize(vehicle([component("washer", washer, mu_r=300.0)]), Discretization(plate_cells=False, min_solid_cells=1))
     plate = trimesh.creation.box(extents=(0.2, 0.12, 0.004))
     with warnings.catch_warnings():
         warnings.simplefilter("error", ThinSolidWarning)
-        discretize(vehicle([component("plate", plate, mu_r=300.0)]), Discretization())
+        discretize(vehicle([component("plate", plate, mu_r=300.0)]), Discretization(plate_cells=False))
 
 
 @pytest.mark.parametrize("pitch, tol", [(0.03, 0.015), (0.011, 0.001)])
@@ -409,10 +412,10 @@ def test_coarse_staircase_refined_not_warned():
     veh = vehicle([component("gearbox", cyl, mu_r=120.0)])
     with warnings.catch_warnings():
         warnings.simplefilter("error", ThinSolidWarning)
-        sol = solve_vehicle(veh, Discretization())
+        sol = solve_vehicle(veh, Discretization(plate_cells=False))
     assert len(sol.model.cells) == 60
     assert abs(sol.model.cells.volume_m3.sum() / cyl.volume - 1) < 0.03
-    ref = solve_vehicle(veh, Discretization(solid_pitch_m=0.02))
+    ref = solve_vehicle(veh, Discretization(plate_cells=False, solid_pitch_m=0.02))
     for axis in np.eye(3)[[0, 2]]:
         assert abs(sol.moment_Am2(axis) @ axis / (ref.moment_Am2(axis) @ axis) - 1) < 0.10
 
@@ -430,7 +433,7 @@ def test_warning_judges_the_grid_the_part_is_solved_on():
     parts = [c for c in ev.components if c.name == "motor_rotor_core" or c.name.startswith("motor_magnet_")]
     with warnings.catch_warnings():
         warnings.simplefilter("error", ThinSolidWarning)
-        model = discretize(vehicle(parts), Discretization())
+        model = discretize(vehicle(parts), Discretization(plate_cells=False))
     core = model.component_names.index("motor_rotor_core")
     sel = model.cells.component == core
     assert np.all(model.cells.dims_m[sel].max(axis=1) <= 0.0201)
@@ -480,16 +483,16 @@ def test_rim_grading_only_where_it_matters():
     ``test_thin_prism_moment_against_aharoni``), a steel plate of the same shape is graded.
     Levels outside 0-6 (or not integers) are refused."""
     plate = trimesh.creation.box(extents=(0.2, 0.12, 0.004))
-    disc = Discretization(thin_rim_levels=2)
+    disc = Discretization(plate_cells=False, thin_rim_levels=2)
     magnet = discretize(vehicle([component("m", plate, mu_r=1.1, remanence_T=(0.0, 0.0, 1.2))]), disc)
     steel = discretize(vehicle([component("s", plate, mu_r=300.0)]), disc)
-    plain = discretize(vehicle([component("s", plate, mu_r=300.0)]), Discretization())
+    plain = discretize(vehicle([component("s", plate, mu_r=300.0)]), Discretization(plate_cells=False))
     assert len(magnet.cells) == len(plain.cells) == 54 and len(steel.cells) == 300
     from vehiclemag.errors import InputError
 
     for bad in (-1, 7, 1.5):
         with pytest.raises(InputError, match="thin_rim_levels"):
-            Discretization(thin_rim_levels=bad)
+            Discretization(plate_cells=False, thin_rim_levels=bad)
 
 
 #: brake-disc-like ring (r 0.03-0.128 m, 22 mm thick, mu_r 150), mu0 m / (V B0): the fine-grid
@@ -519,7 +522,7 @@ def test_thin_disc_rim_graded_moment():
     veh = vehicle([component("disc", ring, mu_r=150.0)])
     got = {}
     for levels in (0, 2):
-        sol = solve_vehicle(veh, Discretization(thin_rim_levels=levels))
+        sol = solve_vehicle(veh, Discretization(plate_cells=False, thin_rim_levels=levels))
         got[levels] = np.array([sol.moment_Am2(a) @ a for a in np.eye(3)[[0, 2]]]) * MU0 / ring.volume
     err = {k: v / np.array(DISC_REFERENCE) - 1 for k, v in got.items()}
     assert np.all(np.abs(err[2]) < 0.03), err
@@ -550,9 +553,9 @@ def test_thin_plate_rim_graded_moment():
     veh = vehicle([component("plate", plate, mu_r=300.0)])
     V = 0.2 * 0.12 * 0.004
     ex = np.array([1.0, 0.0, 0.0])
-    avg = [solve_vehicle(veh, Discretization(average_thin_cells=True, thin_rim_levels=k)).moment_Am2(ex)[0] * MU0 / V
+    avg = [solve_vehicle(veh, Discretization(plate_cells=False, average_thin_cells=True, thin_rim_levels=k)).moment_Am2(ex)[0] * MU0 / V
            for k in (0, 1, 2)]
-    cen = solve_vehicle(veh, Discretization(thin_rim_levels=2)).moment_Am2(ex)[0] * MU0 / V
+    cen = solve_vehicle(veh, Discretization(plate_cells=False, thin_rim_levels=2)).moment_Am2(ex)[0] * MU0 / V
     assert avg[0] < avg[1] < avg[2] < 51.6, avg
     assert abs(avg[2] / 51.2 - 1) < 0.05 and abs(cen / 51.2 - 1) < 0.06, (avg, cen)
 
@@ -574,7 +577,7 @@ def test_thin_spheroid_rim_graded_moment():
     +14 % (5 %), below the plain grid's error, perpendicular within 1 %."""
     for aspect, bound in ((0.02, 0.11), (0.05, 0.14)):
         plain, _ = _spheroid_moment_errors(aspect, 300.0, 0.0)
-        err, _ = _spheroid_moment_errors(aspect, 300.0, 0.0, Discretization(thin_rim_levels=2))
+        err, _ = _spheroid_moment_errors(aspect, 300.0, 0.0, Discretization(plate_cells=False, thin_rim_levels=2))
         assert 0 < err[0] < min(bound, plain[0]), (aspect, err, plain)
         assert abs(err[1]) < 0.01, (aspect, err)
 
@@ -610,7 +613,7 @@ def test_plate_cells_tile_the_plate_and_are_averaged():
     assert np.isclose(m.dims_m[:, 0].max() / m.dims_m[:, 0].min(), 2.0)
     assert m.averaged.all()
     magnet = vehicle([component("m", plate, mu_r=1.1, remanence_T=(0.0, 0.0, 1.2))])
-    plain = discretize(magnet, Discretization()).cells
+    plain = discretize(magnet, Discretization(plate_cells=False)).cells
     opt = discretize(magnet, Discretization(plate_cells=True)).cells
     assert len(opt) == len(plain) and not opt.averaged.any()
 
@@ -642,7 +645,7 @@ def test_plate_cells_moment_within_three_percent(frac, mu_r):
     err = np.array(got) / ref - 1
     assert np.all(np.abs(err) < 0.03) and np.all(err < 0.005), err
     if frac == 0.02:
-        plain = solve_vehicle(veh, Discretization()).moment_Am2(np.array([1.0, 0.0, 0.0]))[0] * MU0 / V
+        plain = solve_vehicle(veh, Discretization(plate_cells=False)).moment_Am2(np.array([1.0, 0.0, 0.0]))[0] * MU0 / V
         assert plain / ref[0] - 1 > 0.03, plain
 
 

@@ -130,8 +130,9 @@ class Discretization:
         plate's moment within 2.0 % in-plane and 0.8 % perpendicular (benchmarks/bench_thin_plates.py), where the
         default cells are off by up to +9.7 % in-plane and -8.1 % perpendicular; a
         brake-disc-like ring -0.4 / -1.9 % on 256 cells (default 36: +28.7 / -10.7 %); a flat
-        spheroid's tapered rim still -7.9 / -6.1 / +0.6 % in-plane at 2 / 5 / 10 %. Off by
-        default: the sedan's and EV's solves take 66-74 s with it (budget 60 s; docs/validation.md).
+        spheroid's tapered rim still -7.9 / -6.1 / +0.6 % in-plane at 2 / 5 / 10 %. On by
+        default (the presets' solves 32 / 48 / 50 s with it on a quiet 2-core host, against 14 / 26
+        / 32 s without; docs/validation.md); False: the plain voxel cells.
     free_edge_levels : the shells' triangles with a corner on a free edge split (1 -> 4)
         that many times, the meshes made conforming (:func:`~vehiclemag.field.sheet_meshing.free_edge_split`):
         a thin permeable sheet's magnetization turns parallel to a free edge within a layer
@@ -161,7 +162,7 @@ class Discretization:
     magnet_average_ratio: float = 4.0
     average_thin_cells: bool = False
     thin_rim_levels: int = 0
-    plate_cells: bool = False
+    plate_cells: bool = True
     sheet_element: str = "uniform"
     free_edge_levels: int = 0
     focus_points_m: tuple = ()
