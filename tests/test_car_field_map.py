@@ -20,7 +20,8 @@ SEEDS = (10_000, 10_001)
 def hatch():
     vt = resolve_vehicle("hatchback", instance=None)
     sol = vehicle_solution(vt, Discretization())
-    fmap = CarFieldMap.of(vt, sol, SEEDS, half_size_m=10.0, step_m=0.5, heights_m=(0.6, 1.0, 1.4))
+    cars = [sol.for_instance(vt.with_instance(s).instance) for s in SEEDS]
+    fmap = CarFieldMap.of(vt, sol, cars, half_size_m=10.0, step_m=0.5, heights_m=(0.6, 1.0, 1.4))
     return vt, sol, fmap
 
 

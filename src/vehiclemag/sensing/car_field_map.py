@@ -45,25 +45,25 @@ class CarFieldMap:
     margin_m: float = 0.3
 
     @classmethod
-    def of(cls, vehicle_type, solution, seeds, *, half_size_m: float = 10.0, step_m: float = 0.3,
+    def of(cls, vehicle_type, solution, cars, *, half_size_m: float = 10.0, step_m: float = 0.3,
            heights_m=(0.6, 0.9, 1.2, 1.5), margin_m: float = 0.3) -> "CarFieldMap":
-        """The map of cars ``seeds`` of ``vehicle_type`` from its solution (one field evaluation)."""
+        """The map of ``vehicle_type``'s drawn cars ``cars`` (their solutions,
+        :meth:`~vehiclemag.field.solver.VehicleSolution.for_instance` of the type's ``solution``),
+        one field evaluation."""
         from vehiclemag.field.operator import field_of
 
         if not (half_size_m > 0 and step_m > 0 and len(heights_m) >= 2):
             raise InputError(f"CarFieldMap: half_size_m and step_m must be > 0 and heights_m hold two or more "
                              f"heights, got {half_size_m!r}, {step_m!r}, {heights_m!r}")
-        verts = np.vstack([c.mesh_component.vertices @ c.R_body_from_component.as_matrix().T + c.position_body_m
-                           for c in vehicle_type.components])
-        lo, hi = verts.min(axis=0), verts.max(axis=0)
+        bounds = np.array([c.mesh_body.bounds for c in vehicle_type.components])  # (parts, 2, 3)
+        lo, hi = bounds[:, 0].min(axis=0), bounds[:, 1].max(axis=0)
         centre_x = float((lo[0] + hi[0]) / 2)
         n = int(np.floor(half_size_m / step_m))
         off = np.arange(-n, n + 1) * step_m
         axes = (centre_x + off, off.copy(), np.asarray(heights_m, float))
         pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
         base = solution.x[:, :4]  # uniform x, y, z (per tesla), the type's remanence
-        cars = [solution.for_instance(vehicle_type.with_instance(int(s)).instance).x[:, 3] for s in seeds]
-        x = np.column_stack([base] + cars)
+        x = np.column_stack([base] + [car.x[:, 3] for car in cars])
         f = field_of(pts, solution.model, solution.discretization.near_ratio, x)  # (G, 3, 4 + C)
         shape = tuple(len(a) for a in axes)
         f = f.reshape(shape + (3, x.shape[1]))

@@ -80,15 +80,15 @@ class CarMoments:
         if n_cars < 1:
             raise InputError(f"CarMoments: n_cars must be >= 1, got {n_cars!r}")
         seeds = tuple(range(int(first_seed), int(first_seed) + int(n_cars)))
-        rem = np.array([solution.for_instance(vehicle_type.with_instance(s).instance).moment_Am2((0.0, 0.0, 0.0))
-                        for s in seeds], float)
+        cars = [solution.for_instance(vehicle_type.with_instance(s).instance) for s in seeds]
+        rem = np.array([car.moment_Am2((0.0, 0.0, 0.0)) for car in cars], float)
         m0 = np.asarray(solution.moment_Am2((0.0, 0.0, 0.0)), float)
         K = np.column_stack([np.asarray(solution.moment_Am2(e), float) - m0 for e in np.eye(3)])
         fmap = None
         if field_map:
             from vehiclemag.sensing.car_field_map import CarFieldMap
 
-            fmap = CarFieldMap.of(vehicle_type, solution, seeds)
+            fmap = CarFieldMap.of(vehicle_type, solution, cars)
         return cls(vehicle_type.name, rem, K, seeds, fmap)
 
     def as_dict(self) -> dict:
@@ -201,13 +201,8 @@ class ParkedCars:
         b_e_body = _to_level_body(b_e, psi)
         m_body = self.moments.remanent_Am2[car] + b_e_body @ np.asarray(self.moments.induced_Am2_per_T).T
         b = dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m)
-        fmap = self.moments.field_map
-        if fmap is not None:  # the solved field where the map holds the mount
-            p = _mount_in_car(r, psi, self.height_m, fmap.centre_x_m)
-            ok = fmap.usable(p)
-            if ok.any():
-                b_body = fmap.remanent_field(car[ok], p[ok]) + fmap.induced_field(p[ok], b_e_body[ok])
-                b[ok] = _to_enu(b_body, psi[ok])
+        _solved_near_field(b, self.moments.field_map, r, psi, self.height_m, True,
+                           lambda fmap, ok, p: fmap.remanent_field(car[ok], p) + fmap.induced_field(p, b_e_body[ok]))
         return _sum_per_sample(row, b, n)
 
 
@@ -248,12 +243,9 @@ class PassingCars:
         r = _offsets_enu(traj, row, np.asarray(traj.neighbour_x_m, float), np.asarray(traj.neighbour_y_m, float),
                          self.height_m, mount_world_offset_m)
         b = dipole_field_T(r, _to_enu(m_body, psi), self.min_distance_m)
-        fmap = self.moments.field_map
-        if fmap is not None:  # the solved field of the drawn cars of the type's own class (scale 1)
-            p = _mount_in_car(r, psi, self.height_m, fmap.centre_x_m)
-            ok = fmap.usable(p) & (scale == 1.0)
-            if ok.any():
-                b[ok] = _to_enu(fmap.remanent_field(car[inverse][ok], p[ok], extra_only=True), psi[ok])
+        # the solved field is the drawn cars' of the type's own class (scale 1)
+        _solved_near_field(b, self.moments.field_map, r, psi, self.height_m, scale == 1.0,
+                           lambda fmap, ok, p: fmap.remanent_field(car[inverse][ok], p, extra_only=True))
         return _sum_per_sample(row, b, n)
 
 
@@ -283,6 +275,18 @@ def _offsets_enu(traj, row, x_m, y_m, height_m: float, mount_world_offset_m) -> 
     dxg, dyg = x_m - np.asarray(traj.x_m, float)[row], y_m - np.asarray(traj.y_m, float)[row]
     c, si = np.cos(gam), np.sin(gam)
     return np.stack([c * dxg + si * dyg - off[:, 0], c * dyg - si * dxg - off[:, 1], height_m - off[:, 2]], axis=1)
+
+
+def _solved_near_field(b, fmap, r, psi, height_m: float, eligible, body_field) -> None:
+    """Replace in ``b`` (M, 3) [T, ENU], the dipoles' field at the mount, the pairs whose mount
+    the car field map ``fmap`` holds (and ``eligible``, bool or (M,)) by the map's field:
+    ``body_field(fmap, ok, p)`` in the cars' body frame at those mounts ``p``. No map: nothing."""
+    if fmap is None:
+        return
+    p = _mount_in_car(r, psi, height_m, fmap.centre_x_m)
+    ok = fmap.usable(p) & eligible
+    if ok.any():
+        b[ok] = _to_enu(body_field(fmap, ok, p[ok]), psi[ok])
 
 
 def _mount_in_car(r_enu, psi, height_m: float, centre_x_m: float) -> np.ndarray:
