@@ -125,9 +125,9 @@ def test_a_solve_past_the_memory_limit_is_refused_before_assembly(monkeypatch):
 
 
 def test_the_flux_elements_kept_cell_couplings_count_in_the_budget(monkeypatch):
-    """The flux element keeps its cell couplings in float64 for the refinement: (n_sheet_dof +
-    n_dof) 3 C entries, counted before the solve (0.9 GB on the EV's 10,805 + 15,233 unknowns and
-    1,476 cells); the other elements keep none."""
+    """The flux element keeps the couplings between cells and sheets in float64 for the
+    refinement: 2 n_sheet_dof 3 C entries, counted before the solve (0.77 GB for 10,805 sheet
+    unknowns and 1,476 cells); the other elements keep none."""
     from vehiclemag.field.solve_budget import kept_bytes
 
     class Flux:
@@ -137,7 +137,7 @@ def test_the_flux_elements_kept_cell_couplings_count_in_the_budget(monkeypatch):
         n_sheet_dof = 10_805
         n_dof = 10_805 + 3 * 1_476
 
-    assert kept_bytes(Flux) == 8.0 * (10_805 + 15_233) * 3 * 1_476
+    assert kept_bytes(Flux) == 8.0 * 2 * 10_805 * 3 * 1_476
     assert estimate(Flux.n_dof, kept_bytes(Flux)).memory_bytes - estimate(Flux.n_dof).memory_bytes == kept_bytes(Flux)
 
     class Uniform(Flux):
@@ -146,5 +146,5 @@ def test_the_flux_elements_kept_cell_couplings_count_in_the_budget(monkeypatch):
     assert kept_bytes(Uniform) == 0.0
     monkeypatch.setenv(MAX_GIB_ENV, "1.5")  # the operator alone (0.86 + 0.35 GiB) fits, with the couplings not
     check_budget(Uniform, "uniform")
-    with pytest.raises(InputError, match=r"with 0\.9 GiB of cell couplings kept for the refinement"):
+    with pytest.raises(InputError, match=r"with 0\.7 GiB of cell couplings kept for the refinement"):
         check_budget(Flux, "ev")

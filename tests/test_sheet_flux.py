@@ -199,8 +199,8 @@ def test_coupled_solve_superposition_and_agreement_with_the_uniform_element():
 
 
 def test_kept_cell_blocks_give_the_matrix_free_residual():
-    """The refinement's residual from the cell couplings kept in float64 at the assembly
-    (``flux_operator.CellBlocks``) equals the matrix-free one and the assembled operator's
+    """The refinement's residual from the couplings between cells and sheets kept in float64 at
+    the assembly (``flux_operator.CellBlocks``) equals the matrix-free one and the assembled operator's
     product (the plate, block and magnet above: sheets and cells coupled both ways)."""
     from vehiclemag.field.flux_operator import CellBlocks
     from vehiclemag.field.operator import apply_operator, assemble_operator
@@ -210,7 +210,8 @@ def test_kept_cell_blocks_give_the_matrix_free_residual():
     x = np.random.default_rng(5).standard_normal((model.n_dof, 3))
     keep = CellBlocks()
     A = assemble_operator(model, 4.0, keep=keep)
-    assert keep.filled and keep.cell_rows.shape == (3 * len(model.cells), model.n_dof)
+    assert keep.filled and keep.sheet_rows.shape == (model.n_sheet_dof, 3 * len(model.cells))
+    assert keep.cell_rows.shape == (3 * len(model.cells), model.n_sheet_dof)
     kept, free = apply_operator(model, 4.0, x, blocks=keep), apply_operator(model, 4.0, x)
     np.testing.assert_allclose(kept, free, rtol=0, atol=1e-12 * np.abs(free).max())
     np.testing.assert_allclose(kept, A @ x, rtol=0, atol=1e-11 * np.abs(free).max())

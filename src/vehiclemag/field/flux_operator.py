@@ -8,12 +8,16 @@ the cells' collocation ``I - X F`` at their centres, the sheets' charges among t
 So no field of the sheets is ever taken at the sheets' own points, in the assembly or in the
 residuals of the refinement.
 
-The two blocks that couple the cells (the cells' field tested on the sheets, and the cells'
-rows) can be kept in float64 as they are assembled (:class:`CellBlocks`): the refinement's
-residuals are then two dense products and the sheets' own matrix-free block, instead of the
-cells' field evaluated again at every test point in each step (on the EV, 1,476 cells at
-19,110 test points: most of a refinement step). They hold ``(n_sheet_dof + n_dof) 3 C``
-entries (0.9 GB on the EV), dropped when the solve ends.
+The blocks that couple the cells and the sheets can be kept in float64 as they are assembled
+(:class:`CellBlocks`): the cells' field tested on the sheets, and the sheets' charges' field at
+the cells' centres. The refinement's residuals are then two dense products, the sheets' own
+matrix-free block and the cells' field at their own centres, instead of the cells' field
+evaluated again at every test point in each step (on the EV, 2,540 cells at the sheets'
+19,110 test points: most of a refinement step) and the sheets' closed-form triangle fields at
+every cell. They hold ``2 n_sheet_dof 3 C`` entries (1.3 GB on the EV), dropped when the solve
+ends. The cells' couplings among themselves are not kept: recomputing them is the cheapest of
+the four blocks per byte (0.3 s a step on the EV against 0.46 GB), and keeping all of them had
+taken the EV to 4.1 GiB.
 """
 
 from __future__ import annotations
@@ -36,9 +40,9 @@ def _parts(model: Model, near: NearPairs | None):
 
 
 class CellBlocks:
-    """The operator's cell couplings in float64, filled by :func:`assemble` and used by
+    """The couplings between cells and sheets in float64, filled by :func:`assemble` and used by
     :func:`apply`: ``sheet_rows`` (n_sheet_dof, 3 C), the cells' columns of the sheets' rows;
-    ``cell_rows`` (3 C, n_dof), the cells' rows (identity included). Before the sparse
+    ``cell_rows`` (3 C, n_sheet_dof), the sheets' columns of the cells' rows. Before the sparse
     corrections, which both paths add on their own."""
 
     def __init__(self):
@@ -47,14 +51,14 @@ class CellBlocks:
 
     @property
     def filled(self) -> bool:
-        return self.cell_rows is not None
+        return self.sheet_rows is not None
 
 
 def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matrix, chunks, parallel,
              dtype, keep: CellBlocks | None = None) -> np.ndarray:
     """The operator (n_dof, n_dof) in ``dtype``; ``field_matrix(points, near)`` the field of
     every unknown at points (m, 3, n_dof) (:func:`vehiclemag.field.operator.field_matrix`);
-    ``keep``: a :class:`CellBlocks` to fill with the cell couplings in float64."""
+    ``keep``: a :class:`CellBlocks` to fill with the couplings between cells and sheets in float64."""
     el, P, near_s, near_c = _parts(model, near)
     ns, n, ce = el.n_dof, model.n_dof, model.cells
     C = len(ce)
@@ -67,7 +71,7 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
     pts = el.test_points
     lock = threading.Lock()
     sheet_rows = np.zeros((ns, 3 * C)) if keep is not None else None
-    cell_rows = np.empty((3 * C, n)) if keep is not None else None
+    cell_rows = np.empty((3 * C, ns)) if keep is not None else None
 
     def fill_sheet_rows(sl):
         Fc = np.zeros((sl.stop - sl.start, 3, 3 * C))
@@ -90,13 +94,12 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
         rows = (-np.matmul(ce.chi_body[sl], Fm)).reshape(-1, n)
         A[ns + 3 * sl.start: ns + 3 * sl.stop] = rows.astype(dtype)
         if cell_rows is not None:
-            cell_rows[3 * sl.start: 3 * sl.stop] = rows
+            cell_rows[3 * sl.start: 3 * sl.stop] = rows[:, :ns]
 
     parallel(fill_cell_rows, chunks(C, n // 3 + 1))
     d = ns + np.arange(3 * C)
     A[d, d] += 1.0
     if keep is not None:
-        cell_rows[np.arange(3 * C), d] += 1.0
         keep.sheet_rows, keep.cell_rows = sheet_rows, cell_rows
     return A
 
@@ -106,17 +109,50 @@ def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, 
     """The operator times x (n_dof, k), float64, without the matrix; ``field_of(points, x,
     near)`` the field of all unknowns at points (:func:`vehiclemag.field.operator.field_of`),
     ``parallel(func, items)`` runs blocks of the sheets' points on a thread per core;
-    ``blocks``: the cell couplings kept by :func:`assemble` (the sheets' own block stays
-    matrix-free)."""
+    ``blocks``: the couplings between cells and sheets kept by :func:`assemble` (the sheets'
+    own block and the cells' couplings among themselves stay matrix-free)."""
     el, P, near_s, near_c = _parts(model, near)
     ns, ce = el.n_dof, model.cells
     x = np.asarray(x, dtype=float)
     out = np.empty_like(x)
     out[:ns] = el.apply_block(x[:ns])
-    if len(ce) and blocks is not None and blocks.filled:
+    if not len(ce):
+        return out
+    k = x.shape[1]
+    if blocks is not None and blocks.filled:
         out[:ns] += blocks.sheet_rows @ x[ns:]
-        out[ns:] = blocks.cell_rows @ x
-    elif len(ce):
+        pol = x[ns:].reshape(len(ce), 3, k)
+        fc = np.zeros((len(ce), 3, k))  # the cells' own field at their centres
+
+        def fill_cells(sl):
+            blk = np.zeros((sl.stop - sl.start, 3, k))
+            cell_field(ce.center_m[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
+                       None if near_c is None else near_c.block(sl))
+            fc[sl] = blk
+
+        step = max(1, -(-len(ce) // 8))
+        parallel(fill_cells, [slice(lo, min(len(ce), lo + step)) for lo in range(0, len(ce), step)])
+        out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k) + blocks.cell_rows @ x[:ns]
+        return out
+    pol = x[ns:].reshape(len(ce), 3, k)
+    f = np.zeros((P, 3, k))
+    pts = el.test_points
+
+    def fill(sl):
+        blk = np.zeros((sl.stop - sl.start, 3, k))
+        cell_field(pts[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
+                   None if near_s is None else near_s.block(sl))
+        f[sl] = blk
+
+    step = max(1, -(-P // 8))
+    parallel(fill, [slice(lo, min(P, lo + step)) for lo in range(0, P, step)])
+    out[:ns] -= el.operator_test @ f.reshape(-1, k)
+    fc = field_of(ce.center_m, x, near_c)  # (C, 3, k)
+    out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k)
+    return out
+    if blocks is not None and blocks.filled:
+        out[:ns] += blocks.sheet_rows @ x[ns:]
+    else:
         k = x.shape[1]
         pol = x[ns:].reshape(len(ce), 3, k)
         f = np.zeros((P, 3, k))
@@ -131,6 +167,6 @@ def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, 
         step = max(1, -(-P // 8))
         parallel(fill, [slice(lo, min(P, lo + step)) for lo in range(0, P, step)])
         out[:ns] -= el.operator_test @ f.reshape(-1, k)
-        fc = field_of(ce.center_m, x, near_c)  # (C, 3, k)
-        out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k)
+    fc = field_of(ce.center_m, x, near_c)  # (C, 3, k)
+    out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, x.shape[1])
     return out

@@ -5,8 +5,8 @@ sheet triangle, 3 per cell) take ``4 n²`` bytes in float32 and an LU of ``(2/3)
 operations. A CAD mesh handed to the solver as it is (hundreds of thousands of triangles, or
 a mesh in millimetres refined to the default edge length) would ask for hundreds of GiB and
 end in an allocation error after minutes of discretization, so the solve is refused first,
-with the figures and what to do. The flux sheet element also keeps its cell couplings in
-float64 for the refinement (:func:`kept_bytes`), counted with the operator.
+with the figures and what to do. The flux sheet element also keeps the couplings between
+cells and sheets in float64 for the refinement (:func:`kept_bytes`), counted with the operator.
 
 Time is estimated as ``a n² + b n³`` with the coefficients fitted to the presets' solves on a
 2-core machine (hatchback 12,517 unknowns 9.4 s, sedan 15,982 unknowns 18.5 s;
@@ -52,12 +52,12 @@ def estimate(n_unknowns: int, kept_bytes: float = 0.0) -> SolveEstimate:
 
 
 def kept_bytes(model) -> float:
-    """The flux sheet element's cell couplings kept in float64 for the refinement
-    (:class:`~vehiclemag.field.flux_operator.CellBlocks`): ``(n_sheet_dof + n_dof) 3 C`` entries
-    of 8 bytes; 0 for the other elements or without cells."""
+    """The flux sheet element's couplings between cells and sheets kept in float64 for the
+    refinement (:class:`~vehiclemag.field.flux_operator.CellBlocks`): ``2 n_sheet_dof 3 C``
+    entries of 8 bytes; 0 for the other elements or without cells."""
     if getattr(model, "sheet_element", "uniform") != "flux" or not len(model.cells):
         return 0.0
-    return 8.0 * (model.n_sheet_dof + model.n_dof) * 3 * len(model.cells)
+    return 8.0 * 2 * model.n_sheet_dof * 3 * len(model.cells)
 
 
 def memory_limit_bytes() -> float:
