@@ -49,8 +49,10 @@ def test_the_map_is_the_solution_at_its_nodes_and_close_between_them(hatch):
 
 
 def test_far_from_the_car_the_map_is_its_dipole_near_it_not(hatch):
-    """9.5 m beside the car the induced field is the dipole of its induced moment within 3 % (measured
-    1 %: the frames agree). The remanent field there is the dipole's within 35 % (measured 25 % at
+    """9.5 m beside the car the induced field is the dipole of its induced moment within 5 % (measured
+    3.1 % with the flux sheet element, 1 % with the uniform one: the frames agree, and the rest is
+    the car's higher multipoles, which for either element fall as 1/r, 3.7-3.8 / 1.7 / 0.6 % of the
+    field at 9.5 / 30 / 100 m from its middle). The remanent field there is the dipole's within 35 % (measured 25 % at
     the centre, 7 nT of 30 nT; 0.76-1.21x along the car: the drawn remanence's centre is not the
     car's, nearer its rear), and 2.7 m beside the car (the kerbside cars' distance) it is 0.45-2.5x
     the dipole's along the car: the dipole at the centre is what a near pass does not see."""
@@ -62,7 +64,7 @@ def test_far_from_the_car_the_map_is_its_dipole_near_it_not(hatch):
     far = np.array([[fmap.centre_x_m + dx, 9.5, 1.0] for dx in (-6.0, 0.0, 6.0)])
     b_ind = fmap.induced_field(far, np.tile(b, (3, 1)))
     np.testing.assert_allclose(b_ind, dipole_field_T(far - centre, np.tile(K @ b, (3, 1)), 1.0), rtol=0,
-                               atol=0.03 * np.linalg.norm(b_ind, axis=1).max())
+                               atol=0.05 * np.linalg.norm(b_ind, axis=1).max())
     m = sol.for_instance(vt.with_instance(SEEDS[0]).instance).moment_Am2((0.0, 0.0, 0.0))
     b_map = fmap.remanent_field(np.zeros(1, int), far[1:2])
     b_dip = dipole_field_T(far[1:2] - centre, m[None], 1.0)

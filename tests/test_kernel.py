@@ -69,7 +69,7 @@ def sheet_model():
          component("block", box, position=(0.0, 0.0, 0.7), mu_r=200.0,
                    rotation=Rotation.from_euler("xyz", [0.3, -0.2, 0.5]))],
     )
-    return discretize(veh, Discretization(shell_edge_m=0.15, solid_pitch_m=0.03))
+    return discretize(veh, Discretization(shell_edge_m=0.15, solid_pitch_m=0.03, sheet_element="uniform"))
 
 
 def test_compiled_sheet_kernel_matches_vectorized_form(sheet_model):

@@ -37,7 +37,7 @@ def _magnet_over_triangle(height_m):
         component("sheet", tri, kind="shell", mu_r=300.0, thickness_m=0.0007),
         component("magnet", cube, mu_r=1.05, remanence_T=(0.0, 0.0, 1.2), position=(0.02, 0.02, height_m)),
     ])
-    disc = Discretization(contact_grade=0.0, mount_grade=0.0, min_solid_cells=1, solid_pitch_m=0.02)
+    disc = Discretization(sheet_element="uniform", contact_grade=0.0, mount_grade=0.0, min_solid_cells=1, solid_pitch_m=0.02)
     return discretize(veh, disc)
 
 

@@ -115,7 +115,8 @@ def _shell_reference(mu_r, a, b):
 
 @pytest.mark.parametrize("mu_r, tol", [(300.0, 0.015), (1000.0, 0.04)])
 def test_thin_spherical_shell_shielding(mu_r, tol):
-    """A 1 mm steel shell of radius 0.3 m as a thin sheet (edge charges on triangles).
+    """A 1 mm steel shell of radius 0.3 m as a thin sheet of the uniform element (edge charges on
+    triangles; the flux element's own, second-order, in tests/test_sheet_flux.py).
     Shielding factor and outside moment against the exact shell solution; tolerance 1.5 %
     at mu_r = 300 and 4 % at 1000 on 1,280 triangles (measured -0.9 % and -3.8 %, moments within 0.5 %: the
     polyhedron is smaller than the sphere and the collocation is first order), and the
@@ -125,7 +126,7 @@ def test_thin_spherical_shell_shielding(mu_r, tol):
     errors = []
     for sub in (2, 3):
         veh = vehicle([component("shell", sphere(R, sub), kind="shell", mu_r=mu_r, thickness_m=t)])
-        sol = solve_vehicle(veh, Discretization(shell_edge_m=1.0))
+        sol = solve_vehicle(veh, Discretization(shell_edge_m=1.0, sheet_element="uniform"))
         inside = 1 + induced_field(sol, np.array([[0, 0, 0.0], [0.1, 0.05, -0.05]]))[:, 2, 2]
         errors.append(np.max(np.abs(inside / shield_ref - 1)))
         m = sol.moment_Am2((0, 0, 1.0))
@@ -183,6 +184,16 @@ def _flat_panel(lx, ly, nx, ny):
     return trimesh.Trimesh(v, faces, process=False)
 
 
+def _magnet_by_panel():
+    ring = trimesh.creation.annulus(r_min=0.015, r_max=0.04, height=0.013)
+    veh = vehicle([
+        component("magnet", ring, mu_r=1.1, remanence_T=(0, 0, 0.39), position=(0.1, 0.05, 0.04)),
+        component("panel", _flat_panel(1.0, 0.6, 5, 3), kind="shell", mu_r=300.0, thickness_m=0.0007),
+    ])
+    pts = np.array([[0.7, 0, 0.4], [0, 0.6, 0.5], [-0.5, 0.3, 0.7], [0.3, -0.2, 0.9], [0.1, 0.05, -0.6]])
+    return veh, pts
+
+
 def test_magnet_by_panel_hard_iron_converges_under_grading():
     """The presets' hard-iron offset is dominated by loudspeaker magnets a few cm from
     door skins (docs/studies/mesh-refinement.md). Small stand-in: the woofer's ferrite ring
@@ -199,31 +210,51 @@ def test_magnet_by_panel_hard_iron_converges_under_grading():
     back the grading's gain on this large flat panel (the hatchback's front door with its
     neighbours gains 4x, docs/studies/mesh-refinement.md). Asserts: the default within 1.5 %,
     averaging cuts its error by at least a third, and the error falls from grade 1.0 to 0.7 to 0.35 (no
-    relaxation) to below 0.25 %."""
-    ring = trimesh.creation.annulus(r_min=0.015, r_max=0.04, height=0.013)
-    veh = vehicle([
-        component("magnet", ring, mu_r=1.1, remanence_T=(0, 0, 0.39), position=(0.1, 0.05, 0.04)),
-        component("panel", _flat_panel(1.0, 0.6, 5, 3), kind="shell", mu_r=300.0, thickness_m=0.0007),
-    ])
-    pts = np.array([[0.7, 0, 0.4], [0, 0.6, 0.5], [-0.5, 0.3, 0.7], [0.3, -0.2, 0.9], [0.1, 0.05, -0.6]])
+    relaxation) to below 0.25 %. The uniform element (the flux element's, below)."""
+    veh, pts = _magnet_by_panel()
 
     def hard_iron(disc):
         return induced_field(solve_vehicle(veh, disc), pts)[:, :, 3]
 
-    ref = hard_iron(Discretization(contact_grade=0.25, contact_field_T=0.0, contact_min_edge_m=0.006))
+    ref = hard_iron(Discretization(sheet_element="uniform", contact_grade=0.25, contact_field_T=0.0, contact_min_edge_m=0.006))
 
     def err(b):
         return np.max(np.linalg.norm(b - ref, axis=1) / np.linalg.norm(ref, axis=1))
 
-    default = err(hard_iron(Discretization()))
-    centroid = err(hard_iron(Discretization(magnet_average_ratio=0.0)))
+    default = err(hard_iron(Discretization(sheet_element="uniform")))
+    centroid = err(hard_iron(Discretization(sheet_element="uniform", magnet_average_ratio=0.0)))
     assert default < 0.015, default
     assert default < centroid * 2 / 3, (default, centroid)
-    graded = [err(hard_iron(Discretization(contact_grade=g, contact_field_T=0.0, contact_min_edge_m=0.0125)))
+    graded = [err(hard_iron(Discretization(sheet_element="uniform", contact_grade=g, contact_field_T=0.0, contact_min_edge_m=0.0125)))
               for g in (1.0, 0.7, 0.35)]
     assert graded[0] > graded[1] > graded[2], graded
     assert graded[2] < 0.0025, graded
 
+
+
+def test_magnet_by_panel_flux_element_converges_under_grading():
+    """The same woofer ring by the same panel with the flux sheet element (the default), which
+    tests each triangle's functions at its Galerkin points and needs no averaging of the
+    magnet's coupling. Against its own reference (grade 0.25, 5,190 unknowns; the two elements'
+    references at grade 0.18 agree within 0.24 %), max |b - b_ref| / |b_ref| measured at grades
+    1.0 / 0.7 / 0.5 / 0.35 without relaxation (462 / 922 / 1,448 / 3,192 unknowns): 0.49 / 0.29
+    / 0.14 / 0.04 % (0.53 / 0.33 / 0.18 / 0.08 % against the grade-0.18 reference, about
+    grade^1.7); the default grading 0.48 % (the uniform element 1.12 % against its own).
+    Asserts: the default within 0.8 %, the error falling with the grade to below 0.12 % at 0.35."""
+    veh, pts = _magnet_by_panel()
+
+    def hard_iron(**kw):
+        return induced_field(solve_vehicle(veh, Discretization(sheet_element="flux", **kw)), pts)[:, :, 3]
+
+    ref = hard_iron(contact_grade=0.25, contact_field_T=0.0, contact_min_edge_m=0.006)
+
+    def err(b):
+        return np.max(np.linalg.norm(b - ref, axis=1) / np.linalg.norm(ref, axis=1))
+
+    assert err(hard_iron()) < 0.008
+    graded = [err(hard_iron(contact_grade=g, contact_field_T=0.0, contact_min_edge_m=0.0125)) for g in (1.0, 0.7, 0.35)]
+    assert graded[0] > graded[1] > graded[2], graded
+    assert graded[2] < 0.0012, graded
 
 def test_iron_in_a_magnets_field_gets_its_own_finer_grid():
     """A permeable solid in which a permanent magnet's field reaches 10 mT is voxelized whole

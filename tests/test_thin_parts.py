@@ -148,7 +148,7 @@ def test_long_tube_transverse_shielding(mu_r, tol):
     within 3 % of the centre's (measured 1.9 % at mu_r 1000)."""
     R, t = 0.05, 0.0015
     veh = vehicle([component("tube", graded_tube(R, 2.0, 12), kind="shell", mu_r=mu_r, thickness_m=t)])
-    sol = solve_vehicle(veh, Discretization(shell_edge_m=10.0))
+    sol = solve_vehicle(veh, Discretization(shell_edge_m=10.0, sheet_element="uniform"))
     b_in = 1 + induced_field(sol, np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.05]]))[:, 0, 0]
     ref = sheet_tube_shielding(mu_r, R, t)
     err = b_in / ref - 1
@@ -176,7 +176,7 @@ def _confocal_shell_model(mu_r, sub):
     mesh = sphere(1.0, sub)
     mesh.vertices *= [am, am, cm]
     veh = vehicle([component("shell", mesh, kind="shell", mu_r=mu_r, thickness_m=1e-3)])
-    disc = Discretization(shell_edge_m=10.0)
+    disc = Discretization(shell_edge_m=10.0, sheet_element="uniform")
     model = discretize(veh, disc)
     c = model.sheets.centroid_m
     p = 1 / np.sqrt((c[:, 0] ** 2 + c[:, 1] ** 2) / am**4 + c[:, 2] ** 2 / cm**4)

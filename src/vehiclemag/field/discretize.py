@@ -163,7 +163,7 @@ class Discretization:
     average_thin_cells: bool = False
     thin_rim_levels: int = 0
     plate_cells: bool = True
-    sheet_element: str = "uniform"
+    sheet_element: str = "flux"
     free_edge_levels: int = 0
     focus_points_m: tuple = ()
     focus_radius_m: float = 0.0

@@ -173,13 +173,19 @@ class Model:
     """The discretized vehicle: sheet triangles (shells) and rectangular cells (solids);
     ``overlaps``: what removing overlaps between solids' cells changed (None when the
     model was rebuilt from a cache entry); ``sheet_element`` as in
-    :class:`~vehiclemag.field.discretize.Discretization`."""
+    :class:`~vehiclemag.field.discretize.Discretization`, ``"uniform"`` whatever was asked
+    when there are no sheets: without triangles every element is the same operator, and the
+    uniform element's code is the one that handles cells alone."""
 
     sheets: Sheets
     cells: Cells
     component_names: tuple[str, ...]
     overlaps: OverlapReport | None = None
     sheet_element: str = "uniform"
+
+    def __post_init__(self):
+        if not len(self.sheets):
+            object.__setattr__(self, "sheet_element", "uniform")
 
     @cached_property
     def sheet_basis(self):
