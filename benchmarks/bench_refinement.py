@@ -35,9 +35,9 @@ the remanent parts' free-space field magnitudes, sum_k |B_k|), its ``cancellatio
 ``db_over_gross`` = |db| / sum_k |B_k|. These explain the relative figures; the targets
 stay as the issue states them.
 
-``--sheet-element`` runs the whole study with the uniform (default), ``linear`` or
+``--sheet-element`` runs the whole study with the flux (default), uniform, ``linear`` or
 ``linear_galerkin`` sheet element (:mod:`vehiclemag.field.sheet_linear`); the output
-records it. The linear elements take no magnet averaging, so their ``centroid_magnets``
+records it. Only the uniform element takes magnet averaging, so the others' ``centroid_magnets``
 level would repeat the default and is left out.
 
 Run: python benchmarks/bench_refinement.py [--preset hatchback] [--sheet-element uniform]
@@ -68,8 +68,8 @@ def main() -> None:
     ap.add_argument("--preset", default="hatchback")
     ap.add_argument("--levels", nargs="+", default=None,
                     help="only these levels (default: all; 'default' is always solved)")
-    ap.add_argument("--sheet-element", choices=SHEET_ELEMENTS, default="uniform",
-                    help="sheet element of every level (default: uniform, the Discretization default)")
+    ap.add_argument("--sheet-element", choices=SHEET_ELEMENTS, default=Discretization.sheet_element,
+                    help=f"sheet element of every level (default: {Discretization.sheet_element}, the Discretization default)")
     args = ap.parse_args()
     veh = resolve_vehicle(args.preset)
     base = Discretization(sheet_element=args.sheet_element)
@@ -97,7 +97,7 @@ def main() -> None:
     if args.levels and "free_edges" in args.levels:
         levels["free_edges"] = replace(base, free_edge_levels=1)
     if args.sheet_element != "uniform":
-        del levels["centroid_magnets"]  # no magnet averaging on the linear elements: same as default
+        del levels["centroid_magnets"]  # magnet averaging is the uniform element's only: same as default
     if any(is_weak_solid(c) for c in veh.magnetic_components):
         # weakly magnetic solids (the EV's cell-can block) at the ordinary pitch, half theirs
         levels["fine_weak_solid"] = replace(base, weak_solid_pitch_m=base.solid_pitch_m)

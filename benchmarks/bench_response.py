@@ -94,10 +94,12 @@ def evaluation_throughput(n: int = 1_000_000) -> dict:
 
 
 def main() -> None:
+    from vehiclemag.field.discretize import Discretization
     ap = argparse.ArgumentParser()
     ap.add_argument("--presets", default="hatchback,sedan,ev")
     ap.add_argument("--thin-rim-levels", type=int, default=0, help="Discretization.thin_rim_levels (default 0)")
-    ap.add_argument("--sheet-element", default="uniform", help="Discretization.sheet_element (default uniform)")
+    ap.add_argument("--sheet-element", default=Discretization.sheet_element,
+                    help=f"Discretization.sheet_element (default {Discretization.sheet_element})")
     ap.add_argument("--plain-cells", action="store_true",
                     help="Discretization(plate_cells=False): plates on the plain voxel cells")
     args = ap.parse_args()

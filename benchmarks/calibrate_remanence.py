@@ -8,7 +8,9 @@ per preset, :meth:`vehiclemag.field.solver.VehicleSolution.part_columns`). For e
 weighted least-squares fit (in log) of the simulated quartiles and median of |b_h| to the real
 ones, the median weighted twice (the distribution family cannot follow the real one's short
 lower and long upper quartile at once, and the median is the headline figure); the pair with
-the smallest misfit wins. The real values are read at run time from the
+the smallest misfit wins; ``default_model`` is the same statistic for the
+:class:`~vehiclemag.vehicle.remanence.RemanenceModel` defaults the presets' cars are drawn from,
+which need not be the fit's last digits. The real values are read at run time from the
 circle survey (``centre_uT`` of every car in ``--survey``; never stored in the project).
 
     PYTHONPATH=src python benchmarks/calibrate_remanence.py \
@@ -123,12 +125,16 @@ def main(argv=None) -> int:
         grid.append(row)
         if best is None or misfit < best["log_misfit"]:
             best = row
+    default = RemanenceModel()  # what the presets' cars are drawn from, beside the fit
+    q = quartiles(np.concatenate([hard_iron_h_uT(S, b0, parts, default, seeds) for parts, S, b0 in presets]))
+    default_row = {"car_log_sigma": default.car_log_sigma, "sigma_T": default.sigma_T, "q1_uT": round(q[0], 2),
+                   "median_uT": round(q[1], 2), "q3_uT": round(q[2], 2)}
     out = {"survey": {"n": int(len(real)), "q1_uT": round(q_real[0], 2), "median_uT": round(q_real[1], 2),
                       "q3_uT": round(q_real[2], 2)},
            "presets": args.presets.split(","), "mount": args.mount, "n_cars_per_preset": args.n_cars,
            "type_hard_iron_h_uT": {n: round(float(np.hypot(*p[2][:2]) * 1e6), 2)
                                    for n, p in zip(args.presets.split(","), presets)},
-           "solutions_s": round(t_solve, 1), "grid": grid, "best": best,
+           "solutions_s": round(t_solve, 1), "grid": grid, "best": best, "default_model": default_row,
            "default_cars_uT": default_cars(args.presets.split(","))}
     print(json.dumps(out, indent=1))
     return 0

@@ -90,7 +90,8 @@ class Discretization:
         1.0, 0.6 % at 0.5).
     magnet_average_ratio : a sheet triangle closer to a magnet cell than this many times its
         longest edge answers the magnet's field averaged over the triangle instead of the
-        field at its centroid (:mod:`vehiclemag.field.magnet_averaging`; 0 turns it off).
+        field at its centroid (:mod:`vehiclemag.field.magnet_averaging`; 0 turns it off); the
+        uniform sheet element only.
     average_thin_cells : the cells of thin solids (one or two layers) answer the field
         averaged over them (the Galerkin test, :mod:`vehiclemag.field.cell_averaging`)
         instead of the field at their centre. Off by default: neither test reaches the
@@ -111,17 +112,20 @@ class Discretization:
         and at 1 / 2 levels the presets hold 936-1,104 / 3,048-3,624 more unknowns (brake discs
         and drums; the hatchback's W at its mounts moved by <= 1e-4 and b by <= 0.15 uT)
         (tests/test_thin_parts.py, docs/validation.md).
-    sheet_element : ``"uniform"`` (a uniform tangential polarization per triangle, collocated
-        at its centroid: :mod:`vehiclemag.field.sheet`) or ``"linear"`` (continuous, linear
-        over the triangles, two unknowns per vertex, tested at the centroids, mass lumped)
-        or ``"linear_galerkin"`` (the same, tested by 9 points per triangle with the exact
-        mass matrix: second order, 9 times the collocation points). See
-        :mod:`vehiclemag.field.sheet_linear` for the measured comparison; the linear ones
-        take no ``magnet_average_ratio`` averaging. ``"flux"``: the flux across each edge
-        (Rao-Wilton-Glisson functions, Galerkin, no line charges at folds;
-        :mod:`vehiclemag.field.sheet_flux`), the shells' meshes made conforming first: a long
-        tube's centre at 24 triangles around within 0.3 % of the sheet limit at mu_r 300 and
-        1000, where the others are off by up to 13 %.
+    sheet_element : ``"flux"`` (the default: the flux across each edge, Rao-Wilton-Glisson
+        functions, Galerkin, no line charges at folds; :mod:`vehiclemag.field.sheet_flux`; the
+        shells' meshes made conforming first): a long tube's centre at 24 triangles around
+        within 0.3 % of the sheet limit at mu_r 300 and 1000, second order on a spherical
+        shell, and on a creased open tub with free edges and a remanence 2-6x nearer the
+        limit both elements converge to than the uniform element at 0.1 m triangles
+        (docs/validation.md). ``"uniform"`` (a uniform tangential polarization per triangle,
+        collocated at its centroid: :mod:`vehiclemag.field.sheet`; first order where sheets
+        curve tightly and shield strongly, -7.5 % on that tube at mu_r 1000) or ``"linear"``
+        (continuous, linear over the triangles, two unknowns per vertex, tested at the
+        centroids, mass lumped) or ``"linear_galerkin"`` (the same, tested by 9 points per
+        triangle with the exact mass matrix, 9 times the collocation points), kept for
+        comparison; see :mod:`vehiclemag.field.sheet_linear`. Only the uniform element takes
+        ``magnet_average_ratio`` averaging (the others test each triangle at several points).
     plate_cells : permeable plate-like solids (a brake disc, a steel plate; at most
         ``PLATE_RATIO`` as thick as wide) on a grid of their own
         (:func:`~vehiclemag.field.solid_grid.plate_counts`: in-plane pitch from the
