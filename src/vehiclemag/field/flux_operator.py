@@ -108,10 +108,10 @@ def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, 
           blocks: CellBlocks | None = None) -> np.ndarray:
     """The operator times x (n_dof, k), float64, without the matrix; ``field_of(points, x,
     near)`` the field of all unknowns at points (:func:`vehiclemag.field.operator.field_of`),
-    ``parallel(func, items)`` runs blocks of the sheets' points on a thread per core;
+    ``parallel(func, items)`` runs blocks of points on a thread per core;
     ``blocks``: the couplings between cells and sheets kept by :func:`assemble` (the sheets'
     own block and the cells' couplings among themselves stay matrix-free)."""
-    el, P, near_s, near_c = _parts(model, near)
+    el, _, near_s, near_c = _parts(model, near)
     ns, ce = el.n_dof, model.cells
     x = np.asarray(x, dtype=float)
     out = np.empty_like(x)
@@ -119,54 +119,32 @@ def apply(model: Model, near_ratio: float, x, near: NearPairs | None, field_of, 
     if not len(ce):
         return out
     k = x.shape[1]
+    pol = x[ns:].reshape(len(ce), 3, k)
     if blocks is not None and blocks.filled:
         out[:ns] += blocks.sheet_rows @ x[ns:]
-        pol = x[ns:].reshape(len(ce), 3, k)
-        fc = np.zeros((len(ce), 3, k))  # the cells' own field at their centres
+        fc = _cells_field(ce, ce.center_m, pol, near_ratio, near_c, parallel)  # the cells' own field only
+        sheets_on_cells = blocks.cell_rows @ x[:ns]
+    else:
+        f = _cells_field(ce, el.test_points, pol, near_ratio, near_s, parallel)
+        out[:ns] -= el.operator_test @ f.reshape(-1, k)
+        fc = field_of(ce.center_m, x, near_c)  # (C, 3, k), every unknown's field
+        sheets_on_cells = 0.0
+    out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k) + sheets_on_cells
+    return out
 
-        def fill_cells(sl):
-            blk = np.zeros((sl.stop - sl.start, 3, k))
-            cell_field(ce.center_m[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
-                       None if near_c is None else near_c.block(sl))
-            fc[sl] = blk
 
-        step = max(1, -(-len(ce) // 8))
-        parallel(fill_cells, [slice(lo, min(len(ce), lo + step)) for lo in range(0, len(ce), step)])
-        out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k) + blocks.cell_rows @ x[:ns]
-        return out
-    pol = x[ns:].reshape(len(ce), 3, k)
+def _cells_field(ce, points, pol, near_ratio: float, near, parallel) -> np.ndarray:
+    """(P, 3, k): the cells' field of the polarizations ``pol`` (C, 3, k) at points, in blocks
+    of points on a thread per core."""
+    P, k = len(points), pol.shape[2]
     f = np.zeros((P, 3, k))
-    pts = el.test_points
 
     def fill(sl):
         blk = np.zeros((sl.stop - sl.start, 3, k))
-        cell_field(pts[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
-                   None if near_s is None else near_s.block(sl))
+        cell_field(points[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
+                   None if near is None else near.block(sl))
         f[sl] = blk
 
     step = max(1, -(-P // 8))
     parallel(fill, [slice(lo, min(P, lo + step)) for lo in range(0, P, step)])
-    out[:ns] -= el.operator_test @ f.reshape(-1, k)
-    fc = field_of(ce.center_m, x, near_c)  # (C, 3, k)
-    out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, k)
-    return out
-    if blocks is not None and blocks.filled:
-        out[:ns] += blocks.sheet_rows @ x[ns:]
-    else:
-        k = x.shape[1]
-        pol = x[ns:].reshape(len(ce), 3, k)
-        f = np.zeros((P, 3, k))
-        pts = el.test_points
-
-        def fill(sl):
-            blk = np.zeros((sl.stop - sl.start, 3, k))
-            cell_field(pts[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, pol, blk,
-                       None if near_s is None else near_s.block(sl))
-            f[sl] = blk
-
-        step = max(1, -(-P // 8))
-        parallel(fill, [slice(lo, min(P, lo + step)) for lo in range(0, P, step)])
-        out[:ns] -= el.operator_test @ f.reshape(-1, k)
-    fc = field_of(ce.center_m, x, near_c)  # (C, 3, k)
-    out[ns:] = x[ns:] - np.einsum("cij,cjk->cik", ce.chi_body, fc).reshape(-1, x.shape[1])
-    return out
+    return f
