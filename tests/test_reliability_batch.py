@@ -166,7 +166,9 @@ def test_orphan_workers_stop_when_the_batch_is_killed(tmp_path):
         from vehiclemag.apps.batch.executors import LocalExecutor
 
         def work(x):
-            print(os.getpid(), flush=True)
+            # One write() of the whole line: the two workers share the pipe, and print's
+            # separate writes of the number and the newline can interleave between them.
+            os.write(1, f"{os.getpid()}\\n".encode())
             time.sleep(600)
 
         if __name__ == "__main__":
