@@ -320,3 +320,26 @@ def test_thin_plate_as_a_flux_sheet(edge_faces, low, high):
                     edge_faces=edge_faces)
     m = float(el.moment(el.solve_uniform((1.0, 0.0, 0.0)))[0] / (0.2 * 0.12 * 0.004))
     assert low < m / 51.2 - 1 < high
+
+
+@pytest.mark.parametrize("mesh", ["plate", "sphere"])
+def test_compiled_galerkin_block_equals_the_sparse_products(mesh):
+    """The compiled block ``S^-1 (G + D P D^T) S^-1`` is the sparse products' block to the last
+    bit, in float64 and float32 and written into a view of a larger matrix: a plate with free
+    edges (their edge faces give rows of three carriers) and a closed sphere (two)."""
+    m = flat_plate(0.3) if mesh == "plate" else sphere(0.2, 1)
+    veh = vehicle([component("p", m, kind="shell", mu_r=300.0, thickness_m=0.002)])
+    el = FluxSheets(discretize(veh, Discretization(shell_edge_m=0.06, sheet_element="flux")).sheets)
+    D, P, G, inv = el.divergence, el.potential_matrix, el.mass_matrix, 1.0 / el.scale
+    if mesh == "plate":
+        assert (np.diff(D.indptr) == 3).any()
+    ref = np.asarray((D @ (D @ P).T).T) + G.toarray()
+    ref *= inv[:, None]
+    ref *= inv[None, :]
+    np.testing.assert_array_equal(el.operator_block(), ref)
+    np.testing.assert_array_equal(el.operator_block(np.float32), ref.astype(np.float32))
+    n = el.n_dof
+    big = np.full((n + 3, n + 5), 7.0, dtype=np.float32)
+    el.operator_block(np.float32, out=big[:n, :n])
+    np.testing.assert_array_equal(big[:n, :n], ref.astype(np.float32))
+    assert (big[n:] == 7.0).all() and (big[:, n:] == 7.0).all()

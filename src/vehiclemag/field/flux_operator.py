@@ -63,7 +63,7 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
     ns, n, ce = el.n_dof, model.n_dof, model.cells
     C = len(ce)
     A = np.empty((n, n), dtype=dtype)
-    A[:ns, :ns] = el.operator_block(dtype)
+    el.operator_block(dtype, out=A[:ns, :ns])
     if not C:
         return A
     A[:ns, ns:] = 0

@@ -66,6 +66,7 @@ import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
 
+from vehiclemag.field.galerkin_block import galerkin_block
 from vehiclemag.field.sheet_flux_kernel import charge_field, charge_kernels, galerkin_potentials, pair_potentials
 
 #: outer rules of the potential's double integral, by how close the pair is: (base rule,
@@ -317,12 +318,6 @@ class FluxSheets:
         out *= 1.0 / (4.0 * np.pi)
         return out
 
-    def _charge_block(self, rows: slice) -> np.ndarray:
-        """(len(rows), n) of the unscaled ``D P D^T``."""
-        D = self.divergence
-        DP = D[rows] @ self.potential_matrix  # (r, F)
-        return np.asarray((D @ DP.T).T)
-
     @cached_property
     def scale(self) -> np.ndarray:
         """(n,): ``s_n``, the square root of the unscaled matrix's diagonal [m^0.5]."""
@@ -335,21 +330,10 @@ class FluxSheets:
             k[n] = d @ P[np.ix_(cols, cols)] @ d
         return np.sqrt(self.mass_matrix.diagonal() + k)
 
-    def operator_block(self, dtype=np.float64) -> np.ndarray:
-        """(n, n): the scaled matrix ``S^-1 (G + D P D^T) S^-1`` (unit diagonal)."""
-        n = self.n_dof
-        out = np.empty((n, n), dtype=dtype)
-        inv = 1.0 / self.scale
-        G = self.mass_matrix
-        step = max(1, 20_000_000 // max(len(self.carriers[0]), 1))
-        for lo in range(0, n, step):
-            sl = slice(lo, min(n, lo + step))
-            blk = self._charge_block(sl)
-            blk += G[sl].toarray()
-            blk *= inv[sl, None]  # in place: the block is (step, n), hundreds of MB
-            blk *= inv[None, :]
-            out[sl] = blk
-        return out
+    def operator_block(self, dtype=np.float64, out: np.ndarray | None = None) -> np.ndarray:
+        """(n, n): the scaled matrix ``S^-1 (G + D P D^T) S^-1`` (unit diagonal), in ``dtype``
+        or into ``out`` (:func:`vehiclemag.field.galerkin_block.galerkin_block`)."""
+        return galerkin_block(self.divergence, self.potential_matrix, self.mass_matrix, self.scale, dtype, out)
 
     def apply_block(self, y) -> np.ndarray:
         """``S^-1 (G + D P D^T) S^-1 y`` for y (n, k), float64, without the (n, n) matrix."""

@@ -80,9 +80,13 @@ def _galerkin_potential(points, weights, owner, tri, nrm, first, cen, mom, far2,
     # out[owner[i], f] += weights[i] * potential of face f at points[i] for f >= first[owner];
     # one row of out per owner, the points of an owner contiguous. Beyond far2[f] (squared
     # distance from its centroid) the face's multipole expansion to the quadrupole.
+    # Owners taken in pairs from both ends (o and n_own - 1 - o): with ``first`` rising (the
+    # upper triangle) an owner's work falls along the range, and prange hands each thread one
+    # contiguous share of it, so the first thread would get three quarters of the work.
     n_own = out.shape[0]
     starts = np.searchsorted(owner, np.arange(n_own + 1))
-    for o in numba.prange(n_own):
+    for h in numba.prange(n_own):
+        o = h // 2 if h % 2 == 0 else n_own - 1 - h // 2
         for i in range(starts[o], starts[o + 1]):
             px, py, pz = points[i, 0], points[i, 1], points[i, 2]
             w = weights[i]
