@@ -84,3 +84,57 @@ def test_averaged_cells_beside_either_sheet_element(element):
     assert C.nnz > 0 and C.row.min() >= model.n_sheet_dof and C.col.min() >= model.n_sheet_dof
     x = np.random.default_rng(1).normal(size=(model.n_dof, 2))
     np.testing.assert_allclose(apply_operator(model, 4.0, x), assemble_operator(model, 4.0) @ x, rtol=1e-9, atol=1e-9)
+
+
+def _corner_sums_numpy(d, obs, src):
+    """The 64-corner sums of Newell's f and g written as whole-array numpy (pairwise sums)."""
+    def asinh_ratio(a, b):
+        ok = b > 0
+        return np.where(ok, np.arcsinh(a / np.where(ok, b, 1.0)), 0.0)
+
+    def atan_ratio(num, den):
+        ok = den != 0
+        return np.where(ok, np.arctan(num / np.where(ok, den, 1.0)), 0.0)
+
+    def f(x, y, z):
+        x2, y2, z2 = x * x, y * y, z * z
+        R = np.sqrt(x2 + y2 + z2)
+        return (0.5 * y * (z2 - x2) * asinh_ratio(y, np.sqrt(x2 + z2)) + 0.5 * z * (y2 - x2) * asinh_ratio(z, np.sqrt(x2 + y2))
+                - x * y * z * atan_ratio(y * z, x * R) + (2.0 * x2 - y2 - z2) * R / 6.0)
+
+    def g(x, y, z):
+        x2, y2, z2 = x * x, y * y, z * z
+        R = np.sqrt(x2 + y2 + z2)
+        return (x * y * z * asinh_ratio(z, np.sqrt(x2 + y2)) + y / 6.0 * (3.0 * z2 - y2) * asinh_ratio(x, np.sqrt(y2 + z2))
+                + x / 6.0 * (3.0 * z2 - x2) * asinh_ratio(y, np.sqrt(x2 + z2)) - z * z2 / 6.0 * atan_ratio(x * y, z * R)
+                - 0.5 * z * y2 * atan_ratio(x * z, y * R) - 0.5 * z * x2 * atan_ratio(y * z, x * R) - x * y * R / 3.0)
+
+    half = np.array([-0.5, 0.5])
+    u = [((d[:, k, None] + half * obs[:, k, None])[:, :, None] - (half * src[:, k, None])[:, None, :]).reshape(-1, 4)
+         for k in range(3)]
+    X, Y, Z = np.broadcast_arrays(u[0][:, :, None, None], u[1][:, None, :, None], u[2][:, None, None, :])
+    sg = np.array([-1.0, 1.0, 1.0, -1.0])
+    sign = sg[:, None, None] * sg[None, :, None] * sg[None, None, :]
+    scale = -1.0 / (4.0 * np.pi * np.prod(obs, axis=1))
+    cs = lambda fun, a, b, c: (sign * fun(a, b, c)).reshape(len(d), -1).sum(axis=1) * scale  # noqa: E731
+    N = np.empty((len(d), 3, 3))
+    N[:, 0, 0], N[:, 1, 1], N[:, 2, 2] = cs(f, X, Y, Z), cs(f, Y, X, Z), cs(f, Z, X, Y)
+    N[:, 0, 1] = N[:, 1, 0] = cs(g, X, Y, Z)
+    N[:, 0, 2] = N[:, 2, 0] = cs(g, X, Z, Y)
+    N[:, 1, 2] = N[:, 2, 1] = cs(g, Y, Z, X)
+    return N
+
+
+def test_compiled_corner_sums_equal_the_array_form():
+    """The compiled 64-corner sums against the same sums as whole-array numpy, for pairs that
+    coincide, share a face (the terms' zero denominators), touch at an edge, overlap in
+    projection and lie three sides apart: equal to 1e-9 of each tensor's largest entry (measured
+    <= 5e-12: two summation orders of terms that cancel to (side / distance)^3 of their size)."""
+    rng = np.random.default_rng(3)
+    obs = np.array([[0.02, 0.02, 0.002]] * 5 + [[0.03, 0.01, 0.004]] * 4)
+    src = np.array([[0.02, 0.02, 0.002]] * 5 + [[0.01, 0.02, 0.003]] * 4)
+    d = np.array([[0, 0, 0], [0.02, 0, 0], [0.02, 0.02, 0], [0.01, 0.005, 0.002], [0.06, 0.0, 0.0],
+                  *rng.uniform(-0.05, 0.05, (4, 3))])
+    got, ref = mutual_tensor(d, obs, src), _corner_sums_numpy(d, obs, src)
+    scale = np.abs(ref).max(axis=(1, 2))
+    assert np.all(np.abs(got - ref).max(axis=(1, 2)) <= 1e-9 * scale)

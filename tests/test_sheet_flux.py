@@ -343,3 +343,25 @@ def test_compiled_galerkin_block_equals_the_sparse_products(mesh):
     el.operator_block(np.float32, out=big[:n, :n])
     np.testing.assert_array_equal(big[:n, :n], ref.astype(np.float32))
     assert (big[n:] == 7.0).all() and (big[:, n:] == 7.0).all()
+
+
+@pytest.mark.parametrize("element", ["flux", "linear_galerkin"])
+def test_assembly_is_the_same_to_the_bit_whichever_thread_finishes_first(element, monkeypatch):
+    """The blocks of test points reach rows that their neighbours share; their sums are added
+    in the blocks' order, so assembling twice gives the same float32 operator bit for bit
+    (added under a lock in the threads' order, the rounding had varied from run to run). Small
+    blocks (a few points each) so that many finish out of order."""
+    from vehiclemag.field import operator
+    from vehiclemag.field.flux_operator import CellBlocks
+
+    monkeypatch.setattr(operator, "_PAIRS_PER_CHUNK", 400)
+    model = discretize(_plate_block_magnet(), Discretization(shell_edge_m=0.1, sheet_element=element))
+    runs = []
+    for _ in range(3):
+        keep = CellBlocks()
+        A = operator.assemble_operator(model, 4.0, np.float32, keep=keep)
+        runs.append((A, keep.sheet_rows))
+    for A, rows in runs[1:]:
+        np.testing.assert_array_equal(A, runs[0][0])
+        if element == "flux":
+            np.testing.assert_array_equal(rows, runs[0][1])

@@ -37,6 +37,7 @@ from __future__ import annotations
 import os
 from concurrent.futures import ThreadPoolExecutor
 
+import numba
 import numpy as np
 from scipy import sparse
 from scipy.spatial import cKDTree
@@ -49,19 +50,20 @@ REACH = 3.0
 POINTS_PER_SIDE = 4
 
 
-def _asinh_ratio(a, b):
-    """asinh(a / b), 0 where b = 0 (where Newell's terms have a vanishing prefactor)."""
-    ok = b > 0
-    return np.where(ok, np.arcsinh(a / np.where(ok, b, 1.0)), 0.0)
+@numba.njit(nogil=True, cache=True, error_model="numpy", inline="always")
+def _asinh_ratio(a, b):  # pragma: no cover - compiled
+    # asinh(a / b), 0 where b = 0 (where Newell's terms have a vanishing prefactor)
+    return np.arcsinh(a / b) if b > 0.0 else 0.0
 
 
-def _atan_ratio(num, den):
-    ok = den != 0
-    return np.where(ok, np.arctan(num / np.where(ok, den, 1.0)), 0.0)
+@numba.njit(nogil=True, cache=True, error_model="numpy", inline="always")
+def _atan_ratio(num, den):  # pragma: no cover - compiled
+    return np.arctan(num / den) if den != 0.0 else 0.0
 
 
-def newell_f(x, y, z):
-    """Newell's ``f`` (the diagonal entries' corner function), elementwise."""
+@numba.njit(nogil=True, cache=True, error_model="numpy")
+def newell_f(x, y, z):  # pragma: no cover - compiled
+    """Newell's ``f`` (the diagonal entries' corner function) at one corner offset."""
     x2, y2, z2 = x * x, y * y, z * z
     R = np.sqrt(x2 + y2 + z2)
     return (0.5 * y * (z2 - x2) * _asinh_ratio(y, np.sqrt(x2 + z2))
@@ -69,8 +71,9 @@ def newell_f(x, y, z):
             - x * y * z * _atan_ratio(y * z, x * R) + (2.0 * x2 - y2 - z2) * R / 6.0)
 
 
-def newell_g(x, y, z):
-    """Newell's ``g`` (the off-diagonal entries' corner function), elementwise."""
+@numba.njit(nogil=True, cache=True, error_model="numpy")
+def newell_g(x, y, z):  # pragma: no cover - compiled
+    """Newell's ``g`` (the off-diagonal entries' corner function) at one corner offset."""
     x2, y2, z2 = x * x, y * y, z * z
     R = np.sqrt(x2 + y2 + z2)
     return (x * y * z * _asinh_ratio(z, np.sqrt(x2 + y2))
@@ -84,32 +87,46 @@ def newell_g(x, y, z):
 _CORNER_SIGN = np.array([-1.0, 1.0, 1.0, -1.0])
 
 
+@numba.njit(nogil=True, cache=True, error_model="numpy", parallel=True)
+def _mutual_tensors(d, dims_obs, dims_src, sign, out):  # pragma: no cover - compiled
+    # the 64-corner sums, a pair per iteration: the numpy form of the same sums held
+    # (pairs x 64) temporaries for every term and took 3.8 s for the sedan's 54,900 pairs
+    for p in numba.prange(d.shape[0]):
+        u = np.empty((3, 4))
+        for k in range(3):
+            for a in range(2):
+                for b in range(2):
+                    u[k, 2 * a + b] = d[p, k] + (a - 0.5) * dims_obs[p, k] - (b - 0.5) * dims_src[p, k]
+        fx = fy = fz = gxy = gxz = gyz = 0.0
+        for i in range(4):
+            for j in range(4):
+                for k in range(4):
+                    sg = sign[i] * sign[j] * sign[k]
+                    X, Y, Z = u[0, i], u[1, j], u[2, k]
+                    fx += sg * newell_f(X, Y, Z)
+                    fy += sg * newell_f(Y, X, Z)
+                    fz += sg * newell_f(Z, X, Y)
+                    gxy += sg * newell_g(X, Y, Z)
+                    gxz += sg * newell_g(X, Z, Y)
+                    gyz += sg * newell_g(Y, Z, X)
+        scale = -1.0 / (4.0 * np.pi * dims_obs[p, 0] * dims_obs[p, 1] * dims_obs[p, 2])
+        out[p, 0, 0], out[p, 1, 1], out[p, 2, 2] = fx * scale, fy * scale, fz * scale
+        out[p, 0, 1] = out[p, 1, 0] = gxy * scale
+        out[p, 0, 2] = out[p, 2, 0] = gxz * scale
+        out[p, 1, 2] = out[p, 2, 1] = gyz * scale
+
+
 def mutual_tensor(d, dims_obs, dims_src) -> np.ndarray:
     """``N`` (P, 3, 3) of aligned prisms, ``mu0 <H>_obs = -N J_src``: the field of a source
     prism (sides ``dims_src`` (P, 3), unit polarization) averaged over an observer prism
     (sides ``dims_obs``) whose centre is ``d`` (P, 3) from the source's, all in their
     common axes [m]."""
-    d, dims_obs, dims_src = (np.atleast_2d(np.asarray(v, float)) for v in (d, dims_obs, dims_src))
-    u = []
-    for k in range(3):
-        o = d[:, k, None] + np.array([-0.5, 0.5]) * dims_obs[:, k, None]
-        s = np.array([-0.5, 0.5]) * dims_src[:, k, None]
-        u.append((o[:, :, None] - s[:, None, :]).reshape(-1, 4))
-    X, Y, Z = np.broadcast_arrays(u[0][:, :, None, None], u[1][:, None, :, None], u[2][:, None, None, :])
-    sign = (_CORNER_SIGN[:, None, None] * _CORNER_SIGN[None, :, None] * _CORNER_SIGN[None, None, :])
-    scale = -1.0 / (4.0 * np.pi * np.prod(dims_obs, axis=1))
-
-    def corner_sum(fun, a, b, c):
-        return (sign * fun(a, b, c)).reshape(len(d), -1).sum(axis=1) * scale
-
-    N = np.empty((len(d), 3, 3))
-    N[:, 0, 0] = corner_sum(newell_f, X, Y, Z)
-    N[:, 1, 1] = corner_sum(newell_f, Y, X, Z)
-    N[:, 2, 2] = corner_sum(newell_f, Z, X, Y)
-    N[:, 0, 1] = N[:, 1, 0] = corner_sum(newell_g, X, Y, Z)
-    N[:, 0, 2] = N[:, 2, 0] = corner_sum(newell_g, X, Z, Y)
-    N[:, 1, 2] = N[:, 2, 1] = corner_sum(newell_g, Y, Z, X)
-    return N
+    d, dims_obs, dims_src = (np.ascontiguousarray(np.atleast_2d(np.asarray(v, float))) for v in (d, dims_obs, dims_src))
+    d, dims_obs, dims_src = np.broadcast_arrays(d, dims_obs, dims_src)
+    out = np.empty((len(d), 3, 3))
+    _mutual_tensors(np.ascontiguousarray(d), np.ascontiguousarray(dims_obs), np.ascontiguousarray(dims_src),
+                    _CORNER_SIGN, out)
+    return out
 
 
 def midpoint_grid(dims, n: int = POINTS_PER_SIDE) -> np.ndarray:
@@ -171,19 +188,24 @@ def _correction(model, near_ratio, reach):
         return None
     i_all, j_all = averaged_pairs(ce, reach)
     F = model.n_sheet_dof // 2  # the cells' unknowns follow the sheets' (either element)
-    step = 20_000  # pairs per chunk: 64 corners x 6 entries each, ~100 MB of temporaries
+    # the averaged couplings in one call, from this thread (the compiled corner sums run on a
+    # thread per core themselves); then the centre couplings they replace, in chunks of at
+    # most 20,000 pairs (~100 MB of temporaries) shared evenly by a thread per core
+    N_avg = averaged_tensor(ce, i_all, j_all, near_ratio)
+    workers = max(1, os.cpu_count() or 1)
+    rounds = -(-len(i_all) // (workers * 20_000))
+    step = max(1, -(-len(i_all) // (workers * rounds)))
 
     def chunk(lo):
         i, j = i_all[lo: lo + step], j_all[lo: lo + step]
         N_cen = pair_tensor(ce.center_m[i] - ce.center_m[j], ce.dims_m[j], ce.axes[j], near_ratio)
-        delta = np.matmul(ce.chi_body[i], averaged_tensor(ce, i, j, near_ratio) - N_cen)  # (p, 3, 3)
+        delta = np.matmul(ce.chi_body[i], N_avg[lo: lo + step] - N_cen)  # (p, 3, 3)
         rows = np.broadcast_to((2 * F + 3 * i)[:, None, None] + np.arange(3)[None, :, None], delta.shape)
         cols = np.broadcast_to((2 * F + 3 * j)[:, None, None] + np.arange(3)[None, None, :], delta.shape)
         return rows.reshape(-1), cols.reshape(-1), delta.reshape(-1)
 
-    # a thread per core: the corner sums are numpy on large arrays, which releases the GIL
     starts = range(0, len(i_all), step)
-    with ThreadPoolExecutor(max_workers=max(1, min(len(starts), os.cpu_count() or 1))) as pool:
+    with ThreadPoolExecutor(max_workers=max(1, min(len(starts), workers))) as pool:
         parts = list(pool.map(chunk, starts))
     rows, cols, vals = (np.concatenate([p[k] for p in parts]) for k in range(3))
     return sparse.csr_matrix((vals, (rows, cols)), shape=(model.n_dof, model.n_dof))

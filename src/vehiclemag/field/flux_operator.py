@@ -22,8 +22,6 @@ taken the EV to 4.1 GiB.
 
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 
 from vehiclemag.field.elements import Model
@@ -54,10 +52,12 @@ class CellBlocks:
         return self.sheet_rows is not None
 
 
-def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matrix, chunks, parallel,
+def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matrix, chunks, parallel, in_order,
              dtype, keep: CellBlocks | None = None) -> np.ndarray:
     """The operator (n_dof, n_dof) in ``dtype``; ``field_matrix(points, near)`` the field of
     every unknown at points (m, 3, n_dof) (:func:`vehiclemag.field.operator.field_matrix`);
+    ``parallel`` runs blocks that write rows of their own, ``in_order`` blocks whose rows other
+    blocks share, committing their sums in order (:func:`~vehiclemag.field.operator.parallel_in_order`);
     ``keep``: a :class:`CellBlocks` to fill with the couplings between cells and sheets in float64."""
     el, P, near_s, near_c = _parts(model, near)
     ns, n, ce = el.n_dof, model.n_dof, model.cells
@@ -69,25 +69,28 @@ def assemble(model: Model, near_ratio: float, near: NearPairs | None, field_matr
     A[:ns, ns:] = 0
     T = el.operator_test.tocsc()
     pts = el.test_points
-    lock = threading.Lock()
     sheet_rows = np.zeros((ns, 3 * C)) if keep is not None else None
     cell_rows = np.empty((3 * C, ns)) if keep is not None else None
 
-    def fill_sheet_rows(sl):
+    def sheet_product(sl):
+        # the cells' field at a block of test points, tested: rows of the unknowns those
+        # points test, which the neighbouring blocks share
         Fc = np.zeros((sl.stop - sl.start, 3, 3 * C))
         cell_field_matrix(pts[sl], ce.center_m, ce.dims_m, ce.axes, near_ratio, Fc, 0,
                           None if near_s is None else near_s.block(sl))
         sub = T[:, 3 * sl.start: 3 * sl.stop].tocsr()
         rows = np.flatnonzero(np.diff(sub.indptr))
+        return rows, (sub[rows] @ Fc.reshape(-1, 3 * C) if len(rows) else None)
+
+    def commit_sheet_rows(result):
+        rows, prod = result
         if not len(rows):
             return
-        prod = sub[rows] @ Fc.reshape(-1, 3 * C)
-        with lock:
-            A[rows, ns:] -= prod.astype(dtype)
-            if sheet_rows is not None:
-                sheet_rows[rows] -= prod
+        A[rows, ns:] -= prod.astype(dtype)
+        if sheet_rows is not None:
+            sheet_rows[rows] -= prod
 
-    parallel(fill_sheet_rows, chunks(P, 3 * C))
+    in_order(sheet_product, chunks(P, 3 * C), commit_sheet_rows)
 
     def fill_cell_rows(sl):
         Fm = field_matrix(ce.center_m[sl], None if near_c is None else near_c.block(sl))  # (m, 3, n)

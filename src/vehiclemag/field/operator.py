@@ -22,6 +22,7 @@ with ``x`` without the matrix (what the refinement's float64 residuals need).
 from __future__ import annotations
 
 import os
+from collections import deque
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -153,11 +154,11 @@ def assemble_operator(model: Model, near_ratio: float, dtype=np.float64, near: N
     near = collocation_near_pairs(model, near_ratio) if near is None else near
     if model.sheet_element == "flux":
         A = flux_operator.assemble(model, near_ratio, near,
-                                   lambda p, nb: field_matrix(p, model, near_ratio, nb), _chunks, parallel, dtype,
-                                   keep=keep)
+                                   lambda p, nb: field_matrix(p, model, near_ratio, nb), _chunks, parallel,
+                                   parallel_in_order, dtype, keep=keep)
     elif model.sheet_element != "uniform":
         A = tested_operator.assemble(model, pts, lambda sl: field_matrix(pts[sl], model, near_ratio, _block(near, sl)),
-                                     _chunks, parallel, dtype)
+                                     _chunks, parallel_in_order, dtype)
     else:
         A = _assemble_uniform(model, near_ratio, pts, blocks, near, dtype)
     if correction is not None:
@@ -246,6 +247,28 @@ def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = 
     if correction is not None:
         out += correction @ x
     return out
+
+
+def parallel_in_order(func, items, commit) -> None:
+    """Run ``func`` over ``items`` on a thread per core, as :func:`parallel`, and hand each
+    result to ``commit`` on this thread in the items' order: for blocks that add into rows
+    other blocks share, so the sums run in one order and the same inputs give the same bits
+    whichever thread finishes first (under a lock, the float32 operator's rounding had
+    followed the threads' timing). At most two results per thread wait to be committed."""
+    items = list(items)
+    workers = min(len(items), os.cpu_count() or 1)
+    if workers <= 1:
+        for it in items:
+            commit(func(it))
+        return
+    with blas_threads(1), ThreadPoolExecutor(max_workers=workers) as pool:
+        pending = deque()
+        for it in items:
+            pending.append(pool.submit(func, it))
+            if len(pending) > 2 * workers:
+                commit(pending.popleft().result())
+        while pending:
+            commit(pending.popleft().result())
 
 
 def parallel(func, items) -> None:

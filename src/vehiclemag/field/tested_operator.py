@@ -13,8 +13,6 @@ have one (``linear_galerkin``).
 
 from __future__ import annotations
 
-import threading
-
 import numpy as np
 from scipy import sparse
 
@@ -48,26 +46,29 @@ def mass_matrix(model: Model) -> sparse.csr_matrix:
     return sparse.block_diag(blocks, format="csr")
 
 
-def assemble(model: Model, pts, field_matrix, chunks, parallel, dtype) -> np.ndarray:
+def assemble(model: Model, pts, field_matrix, chunks, in_order, dtype) -> np.ndarray:
     """``M - T F`` (n_dof, n_dof) in ``dtype``: ``field_matrix(sl)`` gives the (m, 3, n_dof)
-    field of every unknown at the points ``pts[sl]`` of each chunk; ``parallel(func, items)``
-    runs the chunks. A chunk's points reach the rows of the unknowns they test, which other
-    chunks share: each chunk adds its product under a lock."""
+    field of every unknown at the points ``pts[sl]`` of each chunk; ``in_order(func, items,
+    commit)`` runs the chunks on threads and commits their results in order
+    (:func:`vehiclemag.field.operator.parallel_in_order`). A chunk's points reach the rows of
+    the unknowns they test, which other chunks share: each chunk's product is added in turn."""
     n = model.n_dof
     T = test_matrix(model).tocsc()
     A = np.zeros((n, n), dtype=dtype)
-    lock = threading.Lock()
 
-    def fill(sl):
+    def product(sl):
         sub = T[:, 3 * sl.start: 3 * sl.stop].tocsr()
         rows = np.flatnonzero(np.diff(sub.indptr))
         if not len(rows):
-            return
-        prod = sub[rows] @ field_matrix(sl).reshape(-1, n)
-        with lock:
+            return rows, None
+        return rows, sub[rows] @ field_matrix(sl).reshape(-1, n)
+
+    def commit(result):
+        rows, prod = result
+        if len(rows):
             A[rows] -= prod.astype(dtype)
 
-    parallel(fill, chunks(len(pts), n // 3 + 1))
+    in_order(product, chunks(len(pts), n // 3 + 1), commit)
     M = mass_matrix(model).tocoo()
     A[M.row, M.col] += M.data.astype(dtype)
     return A
