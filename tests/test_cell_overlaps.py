@@ -152,3 +152,46 @@ def test_hub_in_a_disc_bore_gets_disjoint_mirrored_cells_and_exact_remanent_mome
     sel = ce.component == m.component_names.index("disc_left")
     moment = (ce.remanence_body_T[sel] * ce.volume_m3[sel, None]).sum(axis=0) / MU0
     assert moment == pytest.approx(axis_y.apply(jr) * ring.volume / MU0, rel=1e-12, abs=1e-12)
+
+
+def test_shrink_cuts_of_many_turned_pairs_separate_by_the_least_cut():
+    """Cubes each overlapped by a plate turned about a random axis (as a rotor's cells by its
+    magnets), their cuts found in blocks of pairs: each cut separates its pair, one step (1/256
+    of the side) less along the same axis does not, and no other axis separates with a smaller
+    cut; blocks of 1 or 128 pairs give the same cuts."""
+    from vehiclemag.field.cell_overlaps import _shrink_cuts
+
+    rng = np.random.default_rng(11)
+    n = 12
+    rots = Rotation.random(n, random_state=rng).as_matrix()
+    center = np.vstack([np.c_[np.arange(n) * 0.5, np.zeros((n, 2))],
+                        np.c_[np.arange(n) * 0.5 + rng.uniform(0.035, 0.045, n), rng.uniform(-0.01, 0.01, (n, 2))]])
+    dims = np.vstack([np.full((n, 3), 0.06), np.tile([0.005, 0.03, 0.03], (n, 1))])
+    axes = np.concatenate([np.repeat(np.eye(3)[None], n, axis=0), rots])
+    weak, other = np.arange(n), np.arange(n, 2 * n)
+    assert (box_overlap_depth(center[weak], dims[weak], axes[weak], center[other], dims[other], axes[other]) > 0).all()
+    cuts = _shrink_cuts(center, dims, axes, weak, other)
+    assert cuts == _shrink_cuts(center, dims, axes, weak, other, pairs_per_block=1)
+
+    def depth_after(i, j, k, upper, bound):
+        lo, hi = -dims[i] / 2, dims[i] / 2
+        if upper:
+            hi = hi.copy(); hi[k] = bound  # noqa: E702
+        else:
+            lo = lo.copy(); lo[k] = bound  # noqa: E702
+        c = center[i] + axes[i] @ ((lo + hi) / 2)
+        return float(box_overlap_depth(c[None], (hi - lo)[None], axes[i][None], center[j][None], dims[j][None],
+                                       axes[j][None])[0])
+
+    step = 0.06 / 256
+    for j, cut in zip(other, cuts):
+        assert cut is not None
+        i, k, upper, bound = cut
+        assert depth_after(i, j, k, upper, bound) <= 1e-7
+        less = bound + step if upper else bound - step
+        assert depth_after(i, j, k, upper, less) > 1e-7
+        amount = 0.03 - abs(bound)  # how far the face moved in
+        for k2 in set(range(3)) - {k}:
+            for up2 in (True, False):
+                smaller = 0.03 - (amount - step)
+                assert depth_after(i, j, k2, up2, smaller if up2 else -smaller) > 1e-7 or amount - step < step

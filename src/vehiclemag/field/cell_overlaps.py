@@ -148,31 +148,42 @@ def check_meshes_disjoint(center, part, pairs, inside, names) -> None:
                     f"lie inside {names[b]!r}; two solids cannot fill the same space (move or trim a mesh)")
 
 
-def _shrink_cut(center, dims, axes, i, j, steps: int = 256):
-    """The cut of cell i that separates it from cell j (turned against it): its face towards
-    j pulled in along the one of i's axes that costs the least, by the least amount (to
-    1/steps of its side). (i, axis, upper, bound) as in :func:`_trim_cuts`, or None."""
-    t = center[j] - center[i]
+def _shrink_cuts(center, dims, axes, weak, other, steps: int = 256, pairs_per_block: int = 128) -> list:
+    """For each pair (weak[p], other[p]), the cut of cell ``weak[p]`` that separates it from
+    the cell ``other[p]`` (turned against it): its face towards the other pulled in along the
+    one of its axes that costs the least, by the least amount (to 1/steps of its side). A list
+    of (i, axis, upper, bound) as in :func:`_trim_cuts`, or None where no such cut separates
+    them. Every pair's 3 axes x (steps - 1) trial boxes go through one
+    :func:`box_overlap_depth` call per block of pairs (a call per pair and axis took the EV's
+    480 rotor cells 2.9 s)."""
     frac = np.arange(1, steps) / steps
-    best = None
-    for k in range(3):
-        e = axes[i][:, k]
-        s = 1.0 if t @ e >= 0 else -1.0
-        cut = frac * dims[i, k]
-        c = center[i][None] - s * e[None] * (cut[:, None] / 2)
-        d = np.repeat(dims[i][None], len(frac), axis=0)
-        d[:, k] -= cut
-        depth = box_overlap_depth(c, d, np.repeat(axes[i][None], len(frac), axis=0),
-                                  np.repeat(center[j][None], len(frac), axis=0),
-                                  np.repeat(dims[j][None], len(frac), axis=0),
-                                  np.repeat(axes[j][None], len(frac), axis=0))
-        ok = np.flatnonzero(depth <= TOUCH_M)
-        if len(ok) and (best is None or frac[ok[0]] < best[0]):
-            best = (frac[ok[0]], k, s, cut[ok[0]])
-    if best is None:
-        return None
-    _f, k, s, cut = best
-    return (i, k, s > 0, s * (dims[i, k] / 2 - cut))
+    S = len(frac)
+    out = []
+    for lo in range(0, len(weak), pairs_per_block):
+        wi, oj = np.asarray(weak[lo: lo + pairs_per_block]), np.asarray(other[lo: lo + pairs_per_block])
+        m = len(wi)
+        t = center[oj] - center[wi]  # (m, 3)
+        e = axes[wi]  # (m, 3, 3), columns the weak cell's axes
+        s = np.where(np.einsum("mj,mjk->mk", t, e) >= 0, 1.0, -1.0)  # (m, 3): towards the other
+        cut = frac[None, None, :] * dims[wi][:, :, None]  # (m, k, S)
+        c = center[wi][:, None, None, :] - (s[:, :, None, None] * np.swapaxes(e, 1, 2)[:, :, None, :]
+                                            * (cut[..., None] / 2))  # (m, k, S, 3)
+        d = np.broadcast_to(dims[wi][:, None, None, :], (m, 3, S, 3)).copy()
+        for k in range(3):
+            d[:, k, :, k] -= cut[:, k]
+        rep = lambda x: np.broadcast_to(x[:, None, None], (m, 3, S) + x.shape[1:]).reshape((-1,) + x.shape[1:])  # noqa: E731
+        depth = box_overlap_depth(c.reshape(-1, 3), d.reshape(-1, 3), rep(axes[wi]),
+                                  rep(center[oj]), rep(dims[oj]), rep(axes[oj])).reshape(m, 3, S)
+        ok = depth <= TOUCH_M
+        first = np.where(ok.any(axis=2), ok.argmax(axis=2), S)  # (m, 3): the least cut per axis
+        for p in range(m):
+            k = int(np.argmin(first[p]))  # the least cut; the first axis of equal ones
+            if first[p, k] == S:
+                out.append(None)
+                continue
+            c_k = cut[p, k, first[p, k]]
+            out.append((wi[p], k, s[p, k] > 0, s[p, k] * (dims[wi[p], k] / 2 - c_k)))
+    return out
 
 
 def resolve_overlaps(center, dims, axes, part, strength, inside, names):
@@ -197,22 +208,26 @@ def resolve_overlaps(center, dims, axes, part, strength, inside, names):
     trimmed = 0
     shrunk = set()
     drop = np.zeros(len(center), dtype=bool)
+    all_cuts, turned = [], []
     for i, j in pairs:
         cuts = _trim_cuts(center, dims, axes, i, j) if _aligned(axes[i], axes[j]) else []
         if cuts:
             trimmed += 1
+            all_cuts += cuts
         else:
             # the weaker part's cell (smaller remanence; then the larger cell) gives way
             key_i = (strength[part[i]], -np.prod(dims[i]))
             key_j = (strength[part[j]], -np.prod(dims[j]))
-            weak, other = (j, i) if key_j < key_i else (i, j)
-            cut = _shrink_cut(center, dims, axes, weak, other)
+            turned.append((j, i) if key_j < key_i else (i, j))
+    if turned:
+        weak, other = (np.array(x, dtype=np.int64) for x in zip(*turned))
+        for w, cut in zip(weak, _shrink_cuts(center, dims, axes, weak, other)):
             if cut is None:
-                drop[weak] = True
-                continue
-            cuts = [cut]
-            shrunk.add(int(weak))
-        for cell, k, upper, bound in cuts:
+                drop[w] = True
+            else:
+                all_cuts.append(cut)
+                shrunk.add(int(w))
+    for cell, k, upper, bound in all_cuts:
             if upper:
                 hi[cell, k] = min(hi[cell, k], bound)
             else:
