@@ -90,7 +90,7 @@ _CORNER_SIGN = np.array([-1.0, 1.0, 1.0, -1.0])
 @numba.njit(nogil=True, cache=True, error_model="numpy", parallel=True)
 def _mutual_tensors(d, dims_obs, dims_src, sign, out):  # pragma: no cover - compiled
     # the 64-corner sums, a pair per iteration: the numpy form of the same sums held
-    # (pairs x 64) temporaries for every term and took 3.8 s for the sedan's 54,900 pairs
+    # (pairs x 64) temporaries for every term and took 3.2 s for the sedan's 54,900 pairs
     for p in numba.prange(d.shape[0]):
         u = np.empty((3, 4))
         for k in range(3):
@@ -121,11 +121,10 @@ def mutual_tensor(d, dims_obs, dims_src) -> np.ndarray:
     prism (sides ``dims_src`` (P, 3), unit polarization) averaged over an observer prism
     (sides ``dims_obs``) whose centre is ``d`` (P, 3) from the source's, all in their
     common axes [m]."""
-    d, dims_obs, dims_src = (np.ascontiguousarray(np.atleast_2d(np.asarray(v, float))) for v in (d, dims_obs, dims_src))
-    d, dims_obs, dims_src = np.broadcast_arrays(d, dims_obs, dims_src)
+    d, dims_obs, dims_src = (np.ascontiguousarray(v) for v in np.broadcast_arrays(
+        *(np.atleast_2d(np.asarray(v, float)) for v in (d, dims_obs, dims_src))))
     out = np.empty((len(d), 3, 3))
-    _mutual_tensors(np.ascontiguousarray(d), np.ascontiguousarray(dims_obs), np.ascontiguousarray(dims_src),
-                    _CORNER_SIGN, out)
+    _mutual_tensors(d, dims_obs, dims_src, _CORNER_SIGN, out)
     return out
 
 

@@ -250,11 +250,12 @@ def apply_operator(model: Model, near_ratio: float, x, near: NearPairs | None = 
 
 
 def parallel_in_order(func, items, commit) -> None:
-    """Run ``func`` over ``items`` on a thread per core, as :func:`parallel`, and hand each
-    result to ``commit`` on this thread in the items' order: for blocks that add into rows
-    other blocks share, so the sums run in one order and the same inputs give the same bits
-    whichever thread finishes first (under a lock, the float32 operator's rounding had
-    followed the threads' timing). At most two results per thread wait to be committed."""
+    """Run ``func`` over ``items`` on a thread per core (BLAS held to one thread, see
+    :func:`parallel`) and hand each result to ``commit`` on this thread in the items' order:
+    for blocks that add into rows other blocks share, so the sums run in one order and the
+    same inputs give the same bits whichever thread finishes first (under a lock, the float32
+    operator's rounding had followed the threads' timing). At most two results per thread
+    wait to be committed."""
     items = list(items)
     workers = min(len(items), os.cpu_count() or 1)
     if workers <= 1:
@@ -276,13 +277,5 @@ def parallel(func, items) -> None:
     arrays, which releases the GIL, and every item writes its own rows. BLAS is held to
     one thread meanwhile: its own threads on top of these oversubscribe the cores (the
     hatchback assembly took 25 s that way, 15 s without)."""
-    items = list(items)
-    workers = min(len(items), os.cpu_count() or 1)
-    if workers <= 1:
-        for it in items:
-            func(it)
-        return
-    with blas_threads(1), ThreadPoolExecutor(max_workers=workers) as pool:
-        for _ in pool.map(func, items):
-            pass
+    parallel_in_order(func, items, lambda _result: None)
 
